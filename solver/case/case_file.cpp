@@ -155,6 +155,38 @@ void read_identity(const TomlTable& t, CaseIdentity& id) {
   }
 }
 
+void read_unsteady(const TomlTable& t, UnsteadySpec& u) {
+  u.time_scheme = t.choice_or("time_scheme", {"bdf2", "bdf1"}, u.time_scheme);
+  u.steps_per_period = static_cast<int>(
+      t.integer_or("steps_per_period", u.steps_per_period, NumberBounds::closed(4, 100000)));
+  u.time_step_s = t.optional_number("time_step_s", NumberBounds::positive());
+  u.steps = static_cast<int>(t.integer_or("steps", u.steps, NumberBounds::closed(0, 1e8)));
+  u.max_inner_iterations = static_cast<int>(
+      t.integer_or("max_inner_iterations", u.max_inner_iterations, NumberBounds::closed(1, 10000)));
+  u.inner_drop_orders =
+      t.number_or("inner_drop_orders", u.inner_drop_orders, NumberBounds::closed(0, 16));
+}
+
+void read_motion(const TomlTable& t, MotionSpec& m) {
+  m.kind = t.choice_or("kind", {"pitch", "roll", "yaw"}, m.kind);
+  m.amplitude_deg = t.number_or("amplitude_deg", m.amplitude_deg, {0.0, 45.0, false, true});
+  m.reduced_frequency = t.optional_number("reduced_frequency", NumberBounds::positive());
+  m.omega_rad_s = t.optional_number("omega_rad_s", NumberBounds::positive());
+  if (m.reduced_frequency.has_value() == m.omega_rad_s.has_value()) {
+    throw t.error(m.omega_rad_s ? "omega_rad_s" : "reduced_frequency",
+                  "expected exactly one of reduced_frequency and omega_rad_s");
+  }
+  if (auto p = t.optional_number_array("pivot_m", 3))
+    m.pivot_m = std::array{(*p)[0], (*p)[1], (*p)[2]};
+  m.min_cycles =
+      static_cast<int>(t.integer_or("min_cycles", m.min_cycles, NumberBounds::closed(1, 1000)));
+  m.max_cycles =
+      static_cast<int>(t.integer_or("max_cycles", m.max_cycles, NumberBounds::closed(1, 1000)));
+  if (m.max_cycles < m.min_cycles) throw t.error("max_cycles", "expected max_cycles >= min_cycles");
+  m.periodic_tolerance =
+      t.number_or("periodic_tolerance", m.periodic_tolerance, NumberBounds::positive());
+}
+
 }  // namespace
 
 SolverCase read_case_file(const std::filesystem::path& path) {
@@ -178,6 +210,14 @@ SolverCase read_case_file(const std::filesystem::path& path) {
   c.output.directory = base / "solve-output";
   if (auto t = root.optional_table("output")) read_output(*t, base, c.output);
   if (auto t = root.optional_table("identity")) read_identity(*t, c.identity);
+  if (auto t = root.optional_table("unsteady")) read_unsteady(*t, c.unsteady.emplace());
+  if (auto t = root.optional_table("motion")) {
+    read_motion(*t, c.motion.emplace());
+    if (!c.unsteady) c.unsteady.emplace();
+  } else if (c.unsteady && !(c.unsteady->time_step_s && c.unsteady->steps > 0)) {
+    throw root.table("unsteady")
+        .error("time_step_s", "an unsteady run without [motion] needs time_step_s and steps (> 0)");
+  }
   doc.reject_unknown_keys();
   return c;
 }

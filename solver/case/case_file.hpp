@@ -82,6 +82,34 @@ struct OutputSpec {
   std::optional<std::filesystem::path> warm_start_from;  // start from its state (a neighbour)
 };
 
+// Dual time stepping ([unsteady]; docs/solver.md "Unsteady runs"). With a [motion] the time
+// step is the motion's period over steps_per_period; without one, time_step_s and steps give it.
+struct UnsteadySpec {
+  std::string time_scheme = "bdf2";  // bdf2 (BDF1 on the first step) | bdf1
+  int steps_per_period = 32;
+  std::optional<double> time_step_s;  // no motion: required
+  int steps = 0;                      // no motion: physical steps
+  int max_inner_iterations = 30;
+  double inner_drop_orders = 3.0;
+};
+
+// A forced harmonic oscillation of the whole mesh ([motion]) about the pivot: angle(t) =
+// amplitude sin(omega t) about the body axis of `kind` (pitch: y, nose up; roll: x, right wing
+// down; yaw: z, nose right), the mean attitude being the free stream's alpha and beta.
+struct MotionSpec {
+  std::string kind = "pitch";  // pitch | roll | yaw
+  double amplitude_deg = 1.0;
+  // k = omega c / (2 V) for pitch, omega b / (2 V) for roll and yaw; or omega directly.
+  std::optional<double> reduced_frequency;
+  std::optional<double> omega_rad_s;
+  std::optional<std::array<double, 3>> pivot_m;  // mesh axes; default the moment reference
+  int min_cycles = 2;
+  int max_cycles = 5;
+  // Periodic when the largest change of the force and moment coefficient loops from one cycle
+  // to the next is below this fraction of their amplitude.
+  double periodic_tolerance = 0.01;
+};
+
 // What the result is of, for the database (campaigns fill it in; a hand-written case may omit it).
 struct CaseIdentity {
   std::string aircraft = "unnamed";
@@ -106,6 +134,8 @@ struct SolverCase {
   ConvergenceSpec convergence;
   OutputSpec output;
   CaseIdentity identity;
+  std::optional<UnsteadySpec> unsteady;  // [unsteady]; implied by [motion]
+  std::optional<MotionSpec> motion;      // [motion]
 };
 
 // Reads and checks a case file; relative paths are relative to the case file's folder.

@@ -165,6 +165,7 @@ EdgeTable build_edge_table(const Mesh& mesh, LocalIndex owned_count) {
 // Returns the cell's volume (area in 2-D) as the sum of its pieces.
 double add_cell(const Mesh& mesh, std::size_t c, const EdgeTable& table, DualMesh& dual) {
   const auto nodes = mesh.cell(c);
+  const Vector3 origin = mesh.nodes[nodes[0]];
   // Positions relative to the cell's first node: the differences are (nearly) exact, so the
   // areas below carry round-off relative to the cell size rather than to the distance from the
   // origin (which matters for small cells far from it).
@@ -175,15 +176,18 @@ double add_cell(const Mesh& mesh, std::size_t c, const EdgeTable& table, DualMes
   centroid = (1.0 / static_cast<double>(nodes.size())) * centroid;
 
   double cell_volume = 0;
-  const auto add_edge_normal = [&](LocalIndex a, LocalIndex b, const Vector3& normal_a_to_b) {
+  const auto add_edge_normal = [&](LocalIndex a, LocalIndex b, const Vector3& normal_a_to_b,
+                                   const Vector3& moment_a_to_b) {
     const LocalIndex i = std::min(a, b);
     const LocalIndex j = std::max(a, b);
     const auto e = table.find(i, j);
     if (e < 0) return;  // both ends are halo nodes: no owned volume needs it
     if (a == i) {
       dual.edge_normals[e] += normal_a_to_b;
+      dual.edge_moments[e] += moment_a_to_b;
     } else {
       dual.edge_normals[e] -= normal_a_to_b;
+      dual.edge_moments[e] -= moment_a_to_b;
     }
   };
 
@@ -203,6 +207,7 @@ double add_cell(const Mesh& mesh, std::size_t c, const EdgeTable& table, DualMes
       const Vector3 midpoint = 0.5 * (xa + xb);
       double piece = 0;
       Vector3 normal{};
+      Vector3 facet_centroid{};
       if (mesh.dimension == 3) {
         // The face triangle (a, b, face centroid), outward, and the cone over it from the cell
         // centroid: a and b each own half of it (their triangles with the edge midpoint).
@@ -212,6 +217,7 @@ double add_cell(const Mesh& mesh, std::size_t c, const EdgeTable& table, DualMes
         // triangle (a, midpoint, face centroid) across their shared edge, so its right-hand
         // normal points out of a's volume, towards b.
         normal = 0.5 * cross(centroid - midpoint, face_centroid - midpoint);
+        facet_centroid = (1.0 / 3.0) * (midpoint + centroid + face_centroid);
       } else {
         // The triangle (a, b, centroid) of the counter-clockwise cell, split at the midpoint;
         // the segment midpoint -> centroid bounds a's area counter-clockwise, so its right-hand
@@ -220,12 +226,13 @@ double add_cell(const Mesh& mesh, std::size_t c, const EdgeTable& table, DualMes
         const Vector3 ac = centroid - xa;
         piece = 0.5 * (ab[0] * ac[1] - ab[1] * ac[0]);
         normal = {centroid[1] - midpoint[1], midpoint[0] - centroid[0], 0.0};
+        facet_centroid = 0.5 * (midpoint + centroid);
       }
       dual.volumes[a] += 0.5 * piece;
       dual.volumes[b] += 0.5 * piece;
       cell_volume += piece;
       // In 3-D the other face through this edge adds the other triangle of the dual face.
-      add_edge_normal(a, b, normal);
+      add_edge_normal(a, b, normal, cross(origin + facet_centroid, normal));
     }
   }
   return cell_volume;
@@ -291,6 +298,7 @@ void build_boundaries(const Mesh& mesh, LocalIndex owned_count, DualMesh& dual) 
   std::vector<LocalIndex> slot(mesh.node_count(), -1);
   std::array<NodeIndex, 4> oriented{};
   std::array<Vector3, 4> shares{};
+  std::array<Vector3, 4> moments{};  // of the shares, relative to the face's first node
   std::array<Vector3, 4> corner{};
 
   for (const auto& marker : mesh.markers) {
@@ -321,9 +329,22 @@ void build_boundaries(const Mesh& mesh, LocalIndex owned_count, DualMesh& dual) 
       if (k == 2) {  // 2-D line: half of its outward normal (dy, -dx) to each node
         const Vector3 d = corner[1];
         shares[0] = shares[1] = Vector3{0.5 * d[1], -0.5 * d[0], 0.0};
+        moments[0] = cross(0.25 * d, shares[0]);  // the half-segments' midpoints
+        moments[1] = cross(0.75 * d, shares[1]);
       } else if (k == 3) {  // planar: the median split gives each node a third
         const Vector3 area = 0.5 * cross(corner[1], corner[2]);
         shares[0] = shares[1] = shares[2] = (1.0 / 3.0) * area;
+        const Vector3 centre = (1.0 / 3.0) * (corner[0] + corner[1] + corner[2]);
+        for (std::size_t q = 0; q < 3; ++q) {
+          // The node's quadrilateral (node, next midpoint, centre, previous midpoint) is two
+          // triangles of a sixth of the area each.
+          const Vector3& node = corner[q];
+          const Vector3 next = 0.5 * (node + corner[(q + 1) % 3]);
+          const Vector3 previous = 0.5 * (node + corner[(q + 2) % 3]);
+          const Vector3 c1 = (1.0 / 3.0) * (node + next + centre);
+          const Vector3 c2 = (1.0 / 3.0) * (node + centre + previous);
+          moments[q] = cross(c1 + c2, (1.0 / 6.0) * area);
+        }
       } else {  // quadrilateral, possibly warped: each node's sub-quad of the median dual
         Vector3 centre{0, 0, 0};
         for (std::size_t q = 0; q < 4; ++q) centre += corner[q];
@@ -334,6 +355,12 @@ void build_boundaries(const Mesh& mesh, LocalIndex owned_count, DualMesh& dual) 
           const Vector3 previous = 0.5 * (node + corner[(q + 3) % 4]);
           // Vector area of the quad (node, next, centre, previous): half the diagonals' cross.
           shares[q] = 0.5 * cross(centre - node, previous - next);
+          // Its moment as the two triangles (node, next, centre) and (node, centre, previous),
+          // the facets the interior dual faces meet along (midpoint, centre).
+          const Vector3 a1 = 0.5 * cross(next - node, centre - node);
+          const Vector3 a2 = 0.5 * cross(centre - node, previous - node);
+          moments[q] = cross((1.0 / 3.0) * (node + next + centre), a1) +
+                       cross((1.0 / 3.0) * (node + centre + previous), a2);
         }
       }
       for (std::size_t q = 0; q < k; ++q) {
@@ -343,8 +370,11 @@ void build_boundaries(const Mesh& mesh, LocalIndex owned_count, DualMesh& dual) 
           slot[node] = static_cast<LocalIndex>(boundary.nodes.size());
           boundary.nodes.push_back(node);
           boundary.normals.push_back({0, 0, 0});
+          boundary.moments.push_back({0, 0, 0});
         }
         boundary.normals[slot[node]] += shares[q];
+        // Back to absolute positions: the integral of (x0 + r) cross n is x0 cross N + moment.
+        boundary.moments[slot[node]] += cross(x[oriented[0]], shares[q]) + moments[q];
       }
       if (face[0] < owned_count) {
         boundary.faces.add_face(marker.face_types[f],
@@ -358,13 +388,16 @@ void build_boundaries(const Mesh& mesh, LocalIndex owned_count, DualMesh& dual) 
               [&](std::size_t a, std::size_t b) { return boundary.nodes[a] < boundary.nodes[b]; });
     std::vector<LocalIndex> nodes(order.size());
     std::vector<Vector3> normals(order.size());
+    std::vector<Vector3> moments_sorted(order.size());
     for (std::size_t r = 0; r < order.size(); ++r) {
       nodes[r] = boundary.nodes[order[r]];
       normals[r] = boundary.normals[order[r]];
+      moments_sorted[r] = boundary.moments[order[r]];
       slot[nodes[r]] = -1;
     }
     boundary.nodes = std::move(nodes);
     boundary.normals = std::move(normals);
+    boundary.moments = std::move(moments_sorted);
   }
 }
 
@@ -390,6 +423,7 @@ DualMesh build_dual_mesh(const Mesh& mesh, LocalIndex owned_count,
 
   EdgeTable table = build_edge_table(mesh, owned_count);
   dual.edge_normals.assign(table.edges.size(), Vector3{0, 0, 0});
+  dual.edge_moments.assign(table.edges.size(), Vector3{0, 0, 0});
   for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
     const double volume = add_cell(mesh, c, table, dual);
     if (!(volume > 0)) {

@@ -27,6 +27,10 @@ struct DualBoundary {
   std::string name;               // the mesh marker
   std::vector<LocalIndex> nodes;  // owned nodes on the marker
   std::vector<Vector3> normals;   // outward, area-weighted, one per entry of nodes
+  // First moments of those shares, the integral of x cross n dA over each (mesh coordinates):
+  // with `normals` they give the exact flux of any rigid-body velocity field through the share
+  // (solver/motion/rigid_motion.hpp), and they close per node like the normals.
+  std::vector<Vector3> moments;
   // The marker's faces in local numbering, each face kept on exactly one rank (for surface
   // output and surface integrals): faces of compressed rows as in BoundaryMarker.
   BoundaryMarker faces;
@@ -40,7 +44,13 @@ struct DualMesh {
   std::vector<std::int64_t> global_ids;          // all local nodes
   std::vector<std::array<LocalIndex, 2>> edges;  // i < j
   std::vector<Vector3> edge_normals;             // one per edge, from i to j
-  std::vector<DualBoundary> boundaries;          // one per mesh marker, same order as the mesh's
+  // One per edge: the integral of x cross n dA over the dual face (the sum over its planar
+  // facets of centroid cross area normal, exact). For every owned node the signed sum over its
+  // edges plus its boundary moments is zero to round-off, as for the normals: the closed surface
+  // integral of x cross n vanishes. Rigid-body grid fluxes built from them satisfy the geometric
+  // conservation law exactly.
+  std::vector<Vector3> edge_moments;
+  std::vector<DualBoundary> boundaries;  // one per mesh marker, same order as the mesh's
 
   [[nodiscard]] LocalIndex node_count() const noexcept {
     return static_cast<LocalIndex>(coordinates.size());

@@ -147,6 +147,59 @@ void boundary_flux_jacobian(BoundaryKind kind, const BoundaryData& data, const S
   }
 }
 
+State boundary_flux_ale(BoundaryKind kind, const BoundaryData& data, const State& interior,
+                        const Vector3& area_normal, double grid_flux, const Gas& gas) noexcept {
+  if (is_wall(kind)) {
+    const double p = pressure(interior, gas);
+    return State{0.0, p * area_normal[0], p * area_normal[1], p * area_normal[2], p * grid_flux};
+  }
+  const double area2 = dot(area_normal, area_normal);
+  // The face's velocity (normal component only matters): grid_flux / |n| along n / |n|.
+  const Vector3 face{grid_flux * area_normal[0] / area2, grid_flux * area_normal[1] / area2,
+                     grid_flux * area_normal[2] / area2};
+  const auto shifted = [&](Primitive w, double sign) {
+    for (int d = 0; d < 3; ++d) w.velocity[d] += sign * face[d];
+    return w;
+  };
+  BoundaryData relative = data;
+  relative.freestream = shifted(data.freestream, -1.0);
+  const Primitive w = shifted(to_primitive(interior, gas), -1.0);
+  const Primitive b = shifted(boundary_state(kind, relative, w, area_normal, gas), 1.0);
+  State f = physical_flux(b, area_normal, gas);
+  const State ub = to_conservative(b, gas);
+  for (int k = 0; k < 5; ++k) f[k] -= grid_flux * ub[k];
+  return f;
+}
+
+void boundary_flux_jacobian_ale(BoundaryKind kind, const BoundaryData& data, const State& interior,
+                                const Vector3& area_normal, double grid_flux, const Gas& gas,
+                                Block& d_interior) noexcept {
+  if (is_wall(kind)) {  // the fixed wall's rows, and the energy row gains w dp/dU
+    boundary_flux_jacobian(kind, data, interior, area_normal, gas, d_interior);
+    const Primitive w = to_primitive(interior, gas);
+    const double g1 = gas.gamma - 1.0;
+    const double dp[5] = {0.5 * g1 * dot(w.velocity, w.velocity), -g1 * w.velocity[0],
+                          -g1 * w.velocity[1], -g1 * w.velocity[2], g1};
+    for (int k = 0; k < 5; ++k) d_interior(4, k) = grid_flux * dp[k];
+    return;
+  }
+  const Primitive w = to_primitive(interior, gas);
+  const double momentum_scale =
+      w.rho * (std::sqrt(dot(w.velocity, w.velocity)) + sound_speed(w, gas));
+  const double scale[5] = {w.rho, momentum_scale, momentum_scale, momentum_scale, interior[4]};
+  constexpr double relative_step = 1e-5;
+  for (int k = 0; k < 5; ++k) {
+    const double h = relative_step * scale[k];
+    State plus = interior;
+    State minus = interior;
+    plus[k] += h;
+    minus[k] -= h;
+    const State fp = boundary_flux_ale(kind, data, plus, area_normal, grid_flux, gas);
+    const State fm = boundary_flux_ale(kind, data, minus, area_normal, grid_flux, gas);
+    for (int i = 0; i < 5; ++i) d_interior(i, k) = (fp[i] - fm[i]) / (2.0 * h);
+  }
+}
+
 double update_outflow_pressure(double current_pressure, double measured_mass_flow,
                                double target_mass_flow, double relaxation) {
   if (!(std::isfinite(current_pressure) && current_pressure > 0)) {

@@ -60,6 +60,23 @@ struct BoundaryData {
                                   const State& interior, const Vector3& area_normal,
                                   const Gas& gas) noexcept;
 
+// The boundary flux through a moving face (ALE), grid_flux = the integral of the grid velocity's
+// normal component over the face (m^3/s). Walls: (0, p n, p w), impermeable to the moving face.
+// The other kinds: the boundary state of the fixed-face relations solved in the frame of the face
+// (interior and free-stream velocities less the face's normal velocity, then added back), and
+// F(U_b).n - w U_b. The far field is then the characteristic condition relative to the face, and a
+// uniform free stream passes through it exactly. Total and static conditions of the in/outflow
+// kinds are taken as given in that frame (meant for fixed inlets and nozzles; the forced
+// oscillations move walls and far fields only).
+[[nodiscard]] State boundary_flux_ale(BoundaryKind kind, const BoundaryData& data,
+                                      const State& interior, const Vector3& area_normal,
+                                      double grid_flux, const Gas& gas) noexcept;
+// d boundary_flux_ale / d interior: exact for the walls, central differences otherwise (as
+// boundary_flux_jacobian).
+void boundary_flux_jacobian_ale(BoundaryKind kind, const BoundaryData& data, const State& interior,
+                                const Vector3& area_normal, double grid_flux, const Gas& gas,
+                                Block& d_interior) noexcept;
+
 // d boundary_flux / d interior. Exact for the walls (d(p n)/dU = n (dp/dU)^T); central finite
 // differences for the other kinds, whose boundary states involve branches (sub/supersonic,
 // in/outflow) that make an analytic linearization long and fragile. Boundary nodes are few, so

@@ -120,6 +120,105 @@ State roe_flux(const Primitive& left, const Primitive& right, const Vector3& are
   return f;
 }
 
+namespace {
+
+// Roe's flux through a face moving with normal speed grid_speed (m/s): with grid_speed = 0 the
+// arithmetic is that of roe_flux.
+State roe_flux_moving(const Primitive& left, const Primitive& right, const Vector3& area_normal,
+                      double grid_flux, const Gas& gas, double entropy_fix) noexcept {
+  const double area = norm(area_normal);
+  const Vector3 nh{area_normal[0] / area, area_normal[1] / area, area_normal[2] / area};
+  const RoeAverage avg = roe_average(left, right, gas);
+  const double c = avg.sound_speed;
+  const double vn = dot(avg.velocity, nh);
+  const double vr = vn - grid_flux / area;  // relative to the face
+
+  const double d_rho = right.rho - left.rho;
+  const double d_p = right.pressure - left.pressure;
+  const Vector3 d_u{right.velocity[0] - left.velocity[0], right.velocity[1] - left.velocity[1],
+                    right.velocity[2] - left.velocity[2]};
+  const double d_vn = dot(d_u, nh);
+  const double c2 = c * c;
+  const double alpha_minus = (d_p - avg.rho * c * d_vn) / (2.0 * c2);
+  const double alpha_plus = (d_p + avg.rho * c * d_vn) / (2.0 * c2);
+  const double alpha_entropy = d_rho - d_p / c2;
+
+  const double delta = entropy_fix * (std::fabs(vr) + c);
+  const double l_minus = entropy_fix > 0 ? harten(vr - c, delta) : std::fabs(vr - c);
+  const double l_plus = entropy_fix > 0 ? harten(vr + c, delta) : std::fabs(vr + c);
+  const double l_zero = std::fabs(vr);
+
+  const double q2 = dot(avg.velocity, avg.velocity);
+  const double h = avg.enthalpy;
+  State diss{};
+  diss[0] = l_minus * alpha_minus + l_zero * alpha_entropy + l_plus * alpha_plus;
+  for (int d = 0; d < 3; ++d) {
+    diss[d + 1] = l_minus * alpha_minus * (avg.velocity[d] - c * nh[d]) +
+                  l_zero * (alpha_entropy * avg.velocity[d] + avg.rho * (d_u[d] - d_vn * nh[d])) +
+                  l_plus * alpha_plus * (avg.velocity[d] + c * nh[d]);
+  }
+  diss[4] = l_minus * alpha_minus * (h - c * vn) +
+            l_zero * (alpha_entropy * 0.5 * q2 + avg.rho * (dot(avg.velocity, d_u) - vn * d_vn)) +
+            l_plus * alpha_plus * (h + c * vn);
+
+  const State fl = physical_flux(left, area_normal, gas);
+  const State fr = physical_flux(right, area_normal, gas);
+  const State ul = to_conservative(left, gas);
+  const State ur = to_conservative(right, gas);
+  State f{};
+  for (int k = 0; k < 5; ++k) {
+    f[k] = 0.5 * (fl[k] + fr[k]) - 0.5 * grid_flux * (ul[k] + ur[k]) - 0.5 * area * diss[k];
+  }
+  return f;
+}
+
+State hllc_flux_moving(const Primitive& left, const Primitive& right, const Vector3& area_normal,
+                       double grid_flux, const Gas& gas) noexcept {
+  const double area = norm(area_normal);
+  const Vector3 nh{area_normal[0] / area, area_normal[1] / area, area_normal[2] / area};
+  const double wn = grid_flux / area;
+  const double vn_l = dot(left.velocity, nh);
+  const double vn_r = dot(right.velocity, nh);
+  const double c_l = sound_speed(left, gas);
+  const double c_r = sound_speed(right, gas);
+  const RoeAverage avg = roe_average(left, right, gas);
+  const double vn_roe = dot(avg.velocity, nh);
+  const double s_l = std::min(vn_l - c_l, vn_roe - avg.sound_speed);
+  const double s_r = std::max(vn_r + c_r, vn_roe + avg.sound_speed);
+  const State ul = to_conservative(left, gas);
+  const State ur = to_conservative(right, gas);
+  if (s_l >= wn) return add(physical_flux(left, area_normal, gas), ul, -grid_flux);
+  if (s_r <= wn) return add(physical_flux(right, area_normal, gas), ur, -grid_flux);
+  const double m_l = left.rho * (s_l - vn_l);
+  const double m_r = right.rho * (s_r - vn_r);
+  const double s_star = (right.pressure - left.pressure + m_l * vn_l - m_r * vn_r) / (m_l - m_r);
+  const auto star_flux = [&](const Primitive& w, const State& u, double vn, double s, double m) {
+    const double rho_star = m / (s - s_star);
+    const double energy = u[4] / w.rho;
+    State u_star{};
+    u_star[0] = rho_star;
+    for (int d = 0; d < 3; ++d) {
+      u_star[d + 1] = rho_star * (w.velocity[d] + (s_star - vn) * nh[d]);
+    }
+    u_star[4] = rho_star * (energy + (s_star - vn) * (s_star + w.pressure / m));
+    const State f = physical_flux(w, area_normal, gas);
+    State du{};
+    for (int k = 0; k < 5; ++k) du[k] = u_star[k] - u[k];
+    return add(add(f, du, s * area), u_star, -grid_flux);
+  };
+  if (s_star >= wn) return star_flux(left, ul, vn_l, s_l, m_l);
+  return star_flux(right, ur, vn_r, s_r, m_r);
+}
+
+}  // namespace
+
+State numerical_flux_ale(FluxScheme scheme, const Primitive& left, const Primitive& right,
+                         const Vector3& area_normal, double grid_flux, const Gas& gas,
+                         double entropy_fix) noexcept {
+  if (scheme == FluxScheme::hllc) return hllc_flux_moving(left, right, area_normal, grid_flux, gas);
+  return roe_flux_moving(left, right, area_normal, grid_flux, gas, entropy_fix);
+}
+
 State hllc_flux(const Primitive& left, const Primitive& right, const Vector3& area_normal,
                 const Gas& gas) noexcept {
   const double area = norm(area_normal);

@@ -41,6 +41,18 @@ inline constexpr double default_entropy_fix = 0.05;
 [[nodiscard]] State hllc_flux(const Primitive& left, const Primitive& right,
                               const Vector3& area_normal, const Gas& gas) noexcept;
 
+// The numerical flux through a moving face (ALE): F(U).n - w U with w = the integral of the grid
+// velocity's normal component over the face (m^3/s, the face's swept-volume rate). Roe: the
+// same waves with the eigenvalues shifted by -w/|n| (the Roe matrix of the ALE flux is A - w I);
+// HLLC: the wave speeds shifted likewise, each region's flux less w times its state. For two equal
+// states both reduce to F(U).n - w U exactly, so a uniform flow through a moving mesh whose grid
+// fluxes close (the geometric conservation law) has a zero residual. w = 0 gives the fixed-face
+// flux's value.
+[[nodiscard]] State numerical_flux_ale(FluxScheme scheme, const Primitive& left,
+                                       const Primitive& right, const Vector3& area_normal,
+                                       double grid_flux, const Gas& gas,
+                                       double entropy_fix = default_entropy_fix) noexcept;
+
 // The exact Jacobian d(F(U).n)/dU.
 [[nodiscard]] Block convective_jacobian(const State& u, const Vector3& normal,
                                         const Gas& gas) noexcept;

@@ -56,6 +56,8 @@ void EulerResidual::set_source(std::function<State(const Point&)> source) {
   source_ = std::move(source);
 }
 
+void EulerResidual::update_geometry() { gradients_op_ = LeastSquaresGradients(mesh_); }
+
 void EulerResidual::set_limiter(std::span<const double> phi) {
   std::copy(phi.begin(), phi.end(), phi_.begin());
   have_limiter_ = true;
@@ -117,7 +119,10 @@ void EulerResidual::residual(std::span<const double> u, std::span<double> r, boo
         right = r2;
       }
     }
-    const State f = numerical_flux(options_.flux, left, right, normal, gas_, options_.entropy_fix);
+    const State f =
+        grid_ ? numerical_flux_ale(options_.flux, left, right, normal, grid_->edges[e], gas_,
+                                   options_.entropy_fix)
+              : numerical_flux(options_.flux, left, right, normal, gas_, options_.entropy_fix);
     if (i < owned) add_to(r, i, f, 1.0);
     if (j < owned) add_to(r, j, f, -1.0);
   }
@@ -127,8 +132,10 @@ void EulerResidual::residual(std::span<const double> u, std::span<double> r, boo
     const auto& setup = boundaries_[b];
     for (std::size_t k = 0; k < boundary.nodes.size(); ++k) {
       const LocalIndex i = boundary.nodes[k];
-      const State f =
-          boundary_flux(setup.kind, setup.data, load_state(u, i), boundary.normals[k], gas_);
+      const State f = grid_ ? boundary_flux_ale(setup.kind, setup.data, load_state(u, i),
+                                                boundary.normals[k], grid_->boundaries[b][k], gas_)
+                            : boundary_flux(setup.kind, setup.data, load_state(u, i),
+                                            boundary.normals[k], gas_);
       add_to(r, i, f, 1.0);
     }
   }
@@ -149,15 +156,19 @@ void EulerResidual::spectral_radii(std::span<const double> u, std::span<double> 
     const State ui = load_state(u, i), uj = load_state(u, j);
     State mean{};
     for (std::size_t k = 0; k < mean.size(); ++k) mean[k] = 0.5 * (ui[k] + uj[k]);
-    const double s = spectral_radius(mean, mesh_.edge_normals[e], gas_);
+    // A moving face: |u.n - w| + c|n| <= spectral radius + |w|.
+    const double s = spectral_radius(mean, mesh_.edge_normals[e], gas_) +
+                     (grid_ ? std::abs(grid_->edges[e]) : 0.0);
     if (i < owned) lambda[static_cast<std::size_t>(i)] += s;
     if (j < owned) lambda[static_cast<std::size_t>(j)] += s;
   }
-  for (const auto& boundary : mesh_.boundaries) {
+  for (std::size_t b = 0; b < mesh_.boundaries.size(); ++b) {
+    const auto& boundary = mesh_.boundaries[b];
     for (std::size_t k = 0; k < boundary.nodes.size(); ++k) {
       const LocalIndex i = boundary.nodes[k];
       lambda[static_cast<std::size_t>(i)] +=
-          spectral_radius(load_state(u, i), boundary.normals[k], gas_);
+          spectral_radius(load_state(u, i), boundary.normals[k], gas_) +
+          (grid_ ? std::abs(grid_->boundaries[b][k]) : 0.0);
     }
   }
 }
@@ -170,6 +181,13 @@ void EulerResidual::assemble_jacobian(std::span<const double> u, std::span<const
     const auto [i, j] = mesh_.edges[e];
     flux_jacobians(options_.flux, load_state(u, i), load_state(u, j), mesh_.edge_normals[e], gas_,
                    d_left, d_right);
+    if (grid_) {
+      // The grid term -w U: d_left stays >= 0 and d_right <= 0 with |w| added to the
+      // dissipation (the Rusanov linearization of the moving face).
+      const double w = grid_->edges[e];
+      d_left.diagonal().array() += 0.5 * (std::abs(w) - w);
+      d_right.diagonal().array() -= 0.5 * (std::abs(w) + w);
+    }
     const auto& slots = a.edge_slots(e);
     if (slots.ii >= 0) {
       a.block(slots.ii) += d_left;
@@ -186,8 +204,13 @@ void EulerResidual::assemble_jacobian(std::span<const double> u, std::span<const
     const auto& setup = boundaries_[b];
     for (std::size_t k = 0; k < boundary.nodes.size(); ++k) {
       const LocalIndex i = boundary.nodes[k];
-      boundary_flux_jacobian(setup.kind, setup.data, load_state(u, i), boundary.normals[k], gas_,
-                             d_boundary);
+      if (grid_) {
+        boundary_flux_jacobian_ale(setup.kind, setup.data, load_state(u, i), boundary.normals[k],
+                                   grid_->boundaries[b][k], gas_, d_boundary);
+      } else {
+        boundary_flux_jacobian(setup.kind, setup.data, load_state(u, i), boundary.normals[k], gas_,
+                               d_boundary);
+      }
       a.diagonal(i) += d_boundary;
     }
   }
@@ -201,8 +224,10 @@ double EulerResidual::mass_flow(std::size_t marker, std::span<const double> u) c
   const auto& setup = boundaries_[marker];
   double flow = 0;
   for (std::size_t k = 0; k < boundary.nodes.size(); ++k) {
-    flow += boundary_flux(setup.kind, setup.data, load_state(u, boundary.nodes[k]),
-                          boundary.normals[k], gas_)[0];
+    const State s = load_state(u, boundary.nodes[k]);
+    flow += (grid_ ? boundary_flux_ale(setup.kind, setup.data, s, boundary.normals[k],
+                                       grid_->boundaries[marker][k], gas_)
+                   : boundary_flux(setup.kind, setup.data, s, boundary.normals[k], gas_))[0];
   }
   return parallel_.sum(flow);
 }

@@ -18,6 +18,14 @@
 
 namespace vft::solver {
 
+// A moving mesh (ALE): the grid flux (m^3/s, the integral of the grid velocity's normal
+// component) of each edge's dual face, from i to j, and of each boundary entry of each marker,
+// in the order of DualMesh::boundaries[m].nodes. solver/motion/rigid_motion.hpp computes them.
+struct GridFluxes {
+  std::vector<double> edges;
+  std::vector<std::vector<double>> boundaries;
+};
+
 struct DiscretizationOptions {
   FluxScheme flux = FluxScheme::roe;
   double entropy_fix = default_entropy_fix;
@@ -38,6 +46,13 @@ class EulerResidual {
   // limiter of the last second-order evaluation (frozen).
   void residual(std::span<const double> u, std::span<double> r, bool second_order,
                 bool update_limiter = true);
+
+  // A moving mesh: the residual, spectral radii and Jacobian use these grid fluxes (the caller
+  // keeps them current; nullptr: a fixed mesh, the steady code path unchanged).
+  void set_grid_fluxes(const GridFluxes* grid) noexcept { grid_ = grid; }
+  // The mesh's coordinates changed (a moved mesh): the least-squares gradient coefficients are
+  // rebuilt from them.
+  void update_geometry();
 
   // Sum over each owned node's faces of the spectral radius (|u.n| + c|n|): V/dt = lambda / CFL.
   void spectral_radii(std::span<const double> u, std::span<double> lambda) const;
@@ -67,6 +82,7 @@ class EulerResidual {
   ParallelContext parallel_;
   LeastSquaresGradients gradients_op_;
   std::function<State(const Point&)> source_;
+  const GridFluxes* grid_ = nullptr;
   std::vector<double> primitive_;  // 5 per local node: rho, u, v, w, p
   std::vector<double> gradient_;   // 15 per local node
   std::vector<double> phi_;        // 5 per local node

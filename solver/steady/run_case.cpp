@@ -86,8 +86,23 @@ std::vector<std::string> marker_names(const Mesh& mesh) {
 
 }  // namespace
 
-CaseRunResult run_solver_case(const SolverCase& case_in, MPI_Comm comm, std::ostream* progress) {
-  SolverCase c = case_in;
+std::vector<MeshLoads> PreparedCase::loads(std::span<const double> u,
+                                           const Eigen::Vector3d& reference_point) const {
+  std::vector<double> pressure(static_cast<std::size_t>(dual.node_count()));
+  for (std::size_t i = 0; i < pressure.size(); ++i) {
+    State s{};
+    std::copy_n(u.begin() + static_cast<std::ptrdiff_t>(5 * i), 5, s.begin());
+    pressure[i] = vft::solver::pressure(s, gas);
+  }
+  return marker_loads(dual, pressure, freestream.pressure, reference_point, parallel);
+}
+
+std::unique_ptr<PreparedCase> prepare_case(const SolverCase& case_in, MPI_Comm comm,
+                                           std::ostream* progress) {
+  auto prepared = std::make_unique<PreparedCase>();
+  PreparedCase& p = *prepared;
+  p.solver_case = case_in;
+  SolverCase& c = p.solver_case;
   // A 2-D mesh run as a one-layer extrusion: its two new faces are symmetry planes unless the
   // case says otherwise (docs/solver.md).
   if (c.extrude_2d_thickness) {
@@ -102,13 +117,13 @@ CaseRunResult run_solver_case(const SolverCase& case_in, MPI_Comm comm, std::ost
       }
     }
   }
-  const auto start = std::chrono::steady_clock::now();
-  const int rank = rank_of(comm);
-  CaseRunResult result;
-  MPI_Comm_size(comm, &result.ranks);
-  std::ostream* out = rank == 0 ? progress : nullptr;
+  p.comm = comm;
+  p.rank = rank_of(comm);
+  MPI_Comm_size(comm, &p.ranks);
+  std::ostream* out = p.rank == 0 ? progress : nullptr;
 
-  Mesh global;
+  Mesh& global = p.global;
+  const int rank = p.rank;
   collectively(comm, [&] {
     if (rank != 0) return;
     global = read_mesh(c.mesh_file);
@@ -128,31 +143,48 @@ CaseRunResult run_solver_case(const SolverCase& case_in, MPI_Comm comm, std::ost
   std::int64_t counts[2] = {static_cast<std::int64_t>(global.node_count()),
                             static_cast<std::int64_t>(global.cell_count())};
   MPI_Bcast(counts, 2, MPI_INT64_T, 0, comm);
-  result.node_count = counts[0];
-  result.cell_count = counts[1];
+  p.node_count = counts[0];
+  p.cell_count = counts[1];
   if (out)
     *out << fmt::format("mesh {}: {} nodes, {} cells, {} rank(s)\n", c.mesh_file.string(),
-                        result.node_count, result.cell_count, result.ranks);
+                        p.node_count, p.cell_count, p.ranks);
 
-  LocalMesh local;
-  DualMesh dual;
-  collectively(comm, [&] { local = distribute_mesh(global, comm); });
+  collectively(comm, [&] { p.local = distribute_mesh(global, comm); });
   collectively(comm, [&] {
-    dual = build_dual_mesh(local.mesh, local.owned_count, local.global_ids);
-    require_closed(dual, c.mesh_file.string());
+    p.dual = build_dual_mesh(p.local.mesh, p.local.owned_count, p.local.global_ids);
+    require_closed(p.dual, c.mesh_file.string());
   });
-  HaloExchange halo(comm, local.halo);
-  ParallelContext parallel;
-  parallel.comm = comm;
-  parallel.exchange = [&halo](std::span<double> v, int width) { halo.exchange(v, width); };
+  p.halo = std::make_unique<HaloExchange>(comm, p.local.halo);
+  p.parallel.comm = comm;
+  HaloExchange* halo = p.halo.get();
+  p.parallel.exchange = [halo](std::span<double> v, int width) { halo->exchange(v, width); };
 
-  const Gas gas;
-  const Primitive freestream = freestream_primitive(c.flow, c.mesh_axes, gas);
-  std::vector<std::string> markers;
-  std::vector<bool> is_wall;
-  for (const auto& b : dual.boundaries) markers.push_back(b.name);
-  auto setups = boundary_setups(c, markers, freestream);
-  for (const auto& s : setups) is_wall.push_back(s.kind == BoundaryKind::slip_wall);
+  p.freestream = freestream_primitive(c.flow, c.mesh_axes, p.gas);
+  for (const auto& b : p.dual.boundaries) p.markers.push_back(b.name);
+  p.setups = boundary_setups(c, p.markers, p.freestream);
+  for (const auto& s : p.setups) p.is_wall.push_back(s.kind == BoundaryKind::slip_wall);
+  return prepared;
+}
+
+CaseRunResult run_solver_case(const SolverCase& case_in, MPI_Comm comm, std::ostream* progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto prepared = prepare_case(case_in, comm, progress);
+  PreparedCase& p = *prepared;
+  const SolverCase& c = p.solver_case;
+  const int rank = p.rank;
+  CaseRunResult result;
+  result.ranks = p.ranks;
+  result.node_count = p.node_count;
+  result.cell_count = p.cell_count;
+  std::ostream* out = rank == 0 ? progress : nullptr;
+  const Mesh& global = p.global;
+  const DualMesh& dual = p.dual;
+  ParallelContext& parallel = p.parallel;
+  const Gas& gas = p.gas;
+  const Primitive& freestream = p.freestream;
+  const auto& markers = p.markers;
+  const auto& is_wall = p.is_wall;
+  const auto& setups = p.setups;
 
   SteadySolver solver(dual, gas, setups, c.numerics, c.convergence, parallel);
   solver.initialize_uniform(freestream);
@@ -170,16 +202,8 @@ CaseRunResult run_solver_case(const SolverCase& case_in, MPI_Comm comm, std::ost
   }
 
   const Eigen::Vector3d reference = c.reference.moment_reference_m;
-  std::vector<double> pressure(static_cast<std::size_t>(dual.node_count()));
   const auto loads_of = [&](std::span<const double> u) {
-    for (std::size_t i = 0; i < pressure.size(); ++i) {
-      State s{};
-      std::copy_n(u.begin() + static_cast<std::ptrdiff_t>(5 * i), 5, s.begin());
-      pressure[i] = vft::solver::pressure(s, gas);
-    }
-    return summarize_loads(c, markers, is_wall,
-                           marker_loads(dual, pressure, freestream.pressure, reference, parallel),
-                           freestream);
+    return summarize_loads(c, markers, is_wall, p.loads(u, reference), freestream);
   };
   solver.set_monitor([&](std::span<const double> u) {
     const auto s = loads_of(u);

@@ -86,6 +86,17 @@ void SteadySolver::initialize_uniform(const Primitive& w) {
   u_good_ = u_;
 }
 
+void SteadySolver::restart_iterations(const NumericsSpec& numerics,
+                                      const ConvergenceSpec& convergence) {
+  numerics_ = numerics;
+  convergence_ = convergence;
+  progress_ = SolverProgress{};
+  progress_.cfl = numerics.cfl_start;
+  cutbacks_ = 0;
+  operator_current_ = false;
+  u_good_ = u_;
+}
+
 void SteadySolver::set_monitor(std::function<std::array<double, 3>(std::span<const double>)> m) {
   monitor_ = std::move(m);
 }
@@ -180,6 +191,12 @@ IterationRecord SteadySolver::iterate() {
 
   parallel_.exchange_halo(u_, kWidth);
   residual_.residual(u_, r_, second_order, !progress_.limiter_frozen);
+  if (time_term_) {
+    const double a = time_term_->coefficient;
+    for (std::size_t k = 0; k < r_.size(); ++k) {
+      r_[k] += mesh_.volumes[k / kWidth] * (a * u_[k] + time_term_->offset[k]);
+    }
+  }
   auto norms = residual_norms();
 
   const bool finite =
@@ -224,6 +241,12 @@ IterationRecord SteadySolver::iterate() {
   if (!operator_current_ || it % every == 0) {
     residual_.spectral_radii(u_, lambda_);
     residual_.assemble_jacobian(u_, lambda_, progress_.cfl, jacobian_);
+    if (time_term_) {
+      for (LocalIndex i = 0; i < mesh_.owned_count; ++i) {
+        jacobian_.add_to_diagonal(
+            i, time_term_->coefficient * mesh_.volumes[static_cast<std::size_t>(i)]);
+      }
+    }
     ilu_.factor(jacobian_);
     operator_current_ = true;
   }

@@ -59,6 +59,14 @@ struct SolverProgress {
   bool limiter_frozen = false;
 };
 
+// The physical-time derivative of dual time stepping, added to the pseudo-time system: the
+// residual of owned node i gains V_i (a U_i + b_i) and its Jacobian diagonal a V_i. BDF2:
+// a = 3 / (2 dt), b = (U^(n-1) - 4 U^n) / (2 dt); BDF1: a = 1 / dt, b = -U^n / dt.
+struct PhysicalTimeTerm {
+  double coefficient = 0;      // a (1/s)
+  std::vector<double> offset;  // b: 5 per owned node (state units / s)
+};
+
 class SteadySolver {
  public:
   SteadySolver(const DualMesh& mesh, const Gas& gas, std::vector<BoundarySetup> boundaries,
@@ -77,6 +85,14 @@ class SteadySolver {
   void set_monitor(std::function<std::array<double, 3>(std::span<const double> u)> monitor);
   // Called on every rank after each iteration (rank 0 prints).
   void set_observer(std::function<void(const IterationRecord&)> observer);
+
+  // Dual time stepping: the physical-time term of the current step (nullptr: none, the steady
+  // path unchanged). The caller keeps it alive and current.
+  void set_physical_time_term(const PhysicalTimeTerm* term) noexcept { time_term_ = term; }
+  // Starts a fresh pseudo-time iteration (the inner iterations of one physical step): iteration
+  // count, CFL, reference residual and cut-backs start afresh, under these numerics and
+  // convergence limits (the discretization options fixed at construction are kept).
+  void restart_iterations(const NumericsSpec& numerics, const ConvergenceSpec& convergence);
 
   // Iterates until a convergence criterion holds or max_iterations; throws SolverDiverged.
   SteadyResult run();
@@ -102,6 +118,7 @@ class SteadySolver {
   SolverProgress progress_;
   std::function<std::array<double, 3>(std::span<const double>)> monitor_;
   std::function<void(const IterationRecord&)> observer_;
+  const PhysicalTimeTerm* time_term_ = nullptr;
   long long global_owned_ = 0;
   int cutbacks_ = 0;
   // jacobian_ and ilu_ hold an operator to reuse (numerics.jacobian_update_every).
