@@ -1,4 +1,9 @@
-# vft_surrogate: Ceres-fitted aero models from the database. No sources yet (the surrogate issue).
-add_library(vft_surrogate INTERFACE)
+# vft_surrogate: Ceres-fitted aero models from the database (docs/surrogate.md).
+add_library(vft_surrogate STATIC
+  bspline.cpp
+  model.cpp
+  fit.cpp
+  model_file.cpp)
 vft_target_defaults(vft_surrogate)
-target_link_libraries(vft_surrogate INTERFACE vft_core vft_db Ceres::ceres)
+target_link_libraries(vft_surrogate PUBLIC vft_core vft_db nlohmann_json::nlohmann_json
+                                    PRIVATE Ceres::ceres)

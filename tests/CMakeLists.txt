@@ -108,6 +108,11 @@ foreach(area mesh dual physics linalg geometry)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solver/${area}/*.cpp)
   vft_add_gtest(vft_solver_${area}_tests LABELS unit SOURCES ${_sources} LIBS vft_solver)
 endforeach()
+# The example fighter's meshes (10-60 s each): verification, out of the sanitizer stage.
+file(GLOB GEOMETRY_VERIFICATION_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/solver/geometry/verification/*.cpp)
+vft_add_gtest(vft_solver_geometry_verification_tests LABELS verification
+  SOURCES ${GEOMETRY_VERIFICATION_SOURCES} LIBS vft_solver)
 file(GLOB SOLVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.cpp)
 # The solver calls MPI even on one rank: these suites use the MPI test main (singleton MPI).
 set(MPI_TEST_MAIN ${CMAKE_CURRENT_SOURCE_DIR}/support/mpi_gtest_main.cpp)
@@ -169,3 +174,27 @@ endforeach()
 # The module boundaries of DESIGN.md hold on every #include.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layering)
 set_tests_properties(layering PROPERTIES LABELS unit)
+
+# surrogate: B-spline models, fit, model file, export (tests/surrogate/*.cpp, unit) and the
+# known-data acceptance and the flown maneuvers on the F-16 tables (tests/surrogate/validation).
+file(GLOB SURROGATE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/surrogate/*.cpp)
+vft_add_gtest(vft_surrogate_tests LABELS unit SOURCES ${SURROGATE_TEST_SOURCES}
+  LIBS vft_surrogate vft_flightsim)
+file(GLOB SURROGATE_VALIDATION_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/surrogate/validation/*.cpp)
+vft_add_gtest(vft_surrogate_validation_tests LABELS validation
+  SOURCES ${SURROGATE_VALIDATION_SOURCES} LIBS vft_surrogate vft_flightsim)
+
+# sweeps: the first-harmonic fit, dynamic derivatives and motion keys (tests/sweeps/*.cpp, unit);
+# forced pitch oscillations of the NACA 0012 against Theodorsen and the quasi-steady limit
+# (tests/sweeps/validation); a moving-mesh run at 1 and 2 ranks (tests/sweeps/mpi).
+file(GLOB SWEEPS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/*.cpp)
+vft_add_gtest(vft_sweeps_tests LABELS unit SOURCES ${SWEEPS_TEST_SOURCES} ${MPI_TEST_MAIN}
+  LIBS vft_sweeps)
+file(GLOB SWEEPS_VALIDATION_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/validation/*.cpp)
+vft_add_gtest(vft_sweeps_validation_tests LABELS validation
+  SOURCES ${SWEEPS_VALIDATION_SOURCES} ${MPI_TEST_MAIN} LIBS vft_sweeps)
+file(GLOB SWEEPS_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/mpi/*.cpp)
+vft_add_mpi_gtest(vft_sweeps_mpi_tests RANKS 1 2 SOURCES ${SWEEPS_MPI_TEST_SOURCES}
+  LIBS vft_sweeps)

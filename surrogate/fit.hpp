@@ -1,0 +1,114 @@
+// Fitting a SurrogateModel with Ceres: per coefficient, a robust least-squares problem in the
+// B-spline coefficients,
+//   min  sum_i rho( (C(x_i) - y_i)^2 )  +  lambda_eff sum (second differences of coefficients)^2
+// where rho is Huber's or Cauchy's loss (scale: `robust_scale` times the data's range), which
+// down-weights outliers such as unconverged CFD points, and the smoothing penalty runs along
+// every axis of every term (it also fixes the coefficients that no data point reaches). The
+// static terms of a coefficient (multiplier 1 or a deflection) are fitted together from the
+// static points; each rate term (multiplier p_hat, q_hat or r_hat) from the derivative points
+// of that coefficient and rate (forced-oscillation derivatives as functions of alpha and Mach).
+// Symmetry (symmetric_configuration): CY, Cl, Cn are odd in beta, CX, CZ, Cm even, with the
+// parity flipped by an antisymmetric multiplier (aileron, rudder, p_hat, r_hat); the beta
+// breakpoints must then be symmetric about 0 and the mirrored coefficients are tied.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "surrogate/model.hpp"
+
+namespace vft::surrogate {
+
+struct AxisSpec {
+  AeroVariable variable = AeroVariable::alpha;
+  std::vector<double> breakpoints;  // SI
+};
+
+struct TermSpec {
+  int coefficient = 0;
+  std::vector<AeroVariable> variables;  // each must have an AxisSpec
+  std::optional<AeroVariable> multiplier;
+};
+
+struct ModelSpec {
+  std::vector<AxisSpec> axes;
+  std::vector<TermSpec> terms;
+  bool symmetric_configuration = true;
+};
+
+// A static point: inputs (SI) and the six coefficients (NaN where not known).
+struct StaticPoint {
+  AeroInput input;
+  std::array<double, kCoefficientCount> value{
+      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+};
+
+// A rate derivative dC/d(rate) at a condition (alpha, Mach, ...).
+struct DerivativePoint {
+  AeroInput input;
+  int coefficient = 0;
+  AeroVariable rate = AeroVariable::q_hat;
+  double value = 0;
+};
+
+struct Dataset {
+  std::vector<StaticPoint> points;
+  std::vector<DerivativePoint> derivatives;
+};
+
+enum class RobustLoss { none, huber, cauchy };
+
+struct FitOptions {
+  double smoothing = 1e-4;  // lambda, relative: see fit.cpp (scaled by the data count)
+  RobustLoss loss = RobustLoss::huber;
+  double robust_scale = 0.02;  // the loss's scale, as a fraction of each coefficient's range
+  int max_iterations = 50;
+};
+
+struct CoefficientFitSummary {
+  std::string name;  // "Cm" or "Cm_q_hat" for a rate term group
+  std::size_t points = 0;
+  std::size_t parameters = 0;
+  double rms = 0;    // of the fit residuals
+  double range = 0;  // max - min of the data
+  double seconds = 0;
+  int iterations = 0;
+};
+
+struct FitSummary {
+  std::vector<CoefficientFitSummary> parts;
+  double seconds = 0;
+};
+
+// std::invalid_argument for an inconsistent spec (a variable without an axis, odd symmetry on
+// a beta grid that is not symmetric, a rate term without derivative points, no points at all).
+SurrogateModel fit_model(const ModelSpec& spec, const Dataset& data, const FitOptions& options,
+                         FitSummary* summary = nullptr);
+
+// Errors of a model on points (held out or not): RMS per coefficient, as a value and as % of
+// the coefficient's range in those points; points without a value are skipped.
+struct ErrorStats {
+  std::array<double, kCoefficientCount> rms{};
+  std::array<double, kCoefficientCount> max_abs{};
+  std::array<double, kCoefficientCount> range{};
+  std::array<std::size_t, kCoefficientCount> count{};
+  double rms_percent_of_range(int c) const {
+    const auto k = static_cast<std::size_t>(c);
+    return range[k] > 0 ? 100.0 * rms[k] / range[k] : 0.0;
+  }
+};
+ErrorStats measure_errors(const AeroModel& model, const std::vector<StaticPoint>& points);
+
+// k-fold cross-validation of the static part: the points are split into k folds (point i in
+// fold i mod k after a fixed-seed shuffle), each fold predicted by a model fitted on the others.
+// `range` is that of all points.
+ErrorStats cross_validate(const ModelSpec& spec, const Dataset& data, const FitOptions& options,
+                          int folds, std::vector<double>* per_point_abs_error = nullptr);
+
+}  // namespace vft::surrogate
