@@ -58,8 +58,8 @@ class BatchWriter {
         add_run_(db.connection().prepare(
             "INSERT INTO runs(run_key, case_id, status, failure_reason, started_at, "
             "finished_at, wall_time_s, ranks, host, vft_version, git_sha, solver_options_json, "
-            "convergence_json, shard_path, ingested_at) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")),
+            "convergence_json, shard_path, ingested_at, is_current) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")),
         add_result_(db.connection().prepare(
             "INSERT INTO results VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")),
         add_derivative_(
@@ -88,10 +88,12 @@ class BatchWriter {
         ++rep.runs_present;
         continue;
       }
-      const std::int64_t case_id = case_row(ls);
-      const std::int64_t run_id = add_run(ls, rk, case_id, now);
+      const std::string solver_options_json = s.case_info.solver_options.dump();
+      const auto [case_id, case_is_new] = case_row(ls, solver_options_json);
+      // The first run of a case is its current run; otherwise the best run decides.
+      const std::int64_t run_id = add_run(ls, rk, case_id, now, solver_options_json, case_is_new);
       rep.results_added += add_results(s, run_id);
-      update_current(case_id);
+      if (!case_is_new) update_current(case_id);
       ++rep.runs_added;
     }
     return rep;
@@ -105,10 +107,15 @@ class BatchWriter {
     return id;
   }
 
+  std::int64_t aircraft_row(const std::string& name) {
+    if (const auto it = aircraft_ids_.find(name); it != aircraft_ids_.end()) return it->second;
+    add_aircraft_.bind(1, name).run();
+    get_aircraft_.bind(1, name);
+    return aircraft_ids_[name] = id_of(get_aircraft_);
+  }
+
   std::int64_t configuration_row(const ShardConfiguration& c) {
-    add_aircraft_.bind(1, c.aircraft).run();
-    get_aircraft_.bind(1, c.aircraft);
-    const std::int64_t aircraft_id = id_of(get_aircraft_);
+    const std::int64_t aircraft_id = aircraft_row(c.aircraft);
     json stores = json::array();
     for (const auto& s : c.stores) {
       stores.push_back(
@@ -116,6 +123,12 @@ class BatchWriter {
     }
     const std::string stores_json = stores.dump();
     const std::string deflections_json = json(c.deflections_deg).dump();
+    // Fields joined with a separator no name contains (names are checked printable text).
+    std::string cache_key = fmt::format("{}\x1f{}\x1f{}\x1f{}\x1f{}", aircraft_id, c.name,
+                                        c.loadout, stores_json, deflections_json);
+    if (const auto it = configuration_ids_.find(cache_key); it != configuration_ids_.end()) {
+      return it->second;
+    }
     add_configuration_.bind(1, aircraft_id)
         .bind(2, c.name)
         .bind(3, c.loadout)
@@ -138,18 +151,23 @@ class BatchWriter {
         add_deflection_.bind(1, id).bind(2, surface).bind(3, deg).run();
       }
     }
+    configuration_ids_.emplace(std::move(cache_key), id);
     return id;
   }
 
   std::int64_t mesh_row(const LoadedShard& ls) {
     const ShardMesh& m = ls.shard.case_info.mesh;
-    add_mesh_.bind(1, m.hash).bind(2, m.level).bind(3, m.node_count).run();
-    get_mesh_.bind(1, m.hash);
-    get_mesh_.step();
-    const std::int64_t id = get_mesh_.column_int(0);
-    const std::int64_t level = get_mesh_.column_int(1);
-    const std::int64_t nodes = get_mesh_.column_int(2);
-    get_mesh_.reset();
+    auto it = meshes_.find(m.hash);
+    if (it == meshes_.end()) {
+      add_mesh_.bind(1, m.hash).bind(2, m.level).bind(3, m.node_count).run();
+      get_mesh_.bind(1, m.hash);
+      get_mesh_.step();
+      const StoredMesh stored{get_mesh_.column_int(0), get_mesh_.column_int(1),
+                              get_mesh_.column_int(2)};
+      get_mesh_.reset();
+      it = meshes_.emplace(m.hash, stored).first;
+    }
+    const auto [id, level, nodes] = it->second;
     if (level != m.level || nodes != m.node_count) {
       throw InputError({ls.path.string(), {}, {}, "case.mesh"},
                        fmt::format("mesh {} is stored with level {} and {} nodes, this shard says "
@@ -159,13 +177,15 @@ class BatchWriter {
     return id;
   }
 
-  std::int64_t case_row(const LoadedShard& ls) {
+  // The case's row id, and whether this shard created it.
+  std::pair<std::int64_t, bool> case_row(const LoadedShard& ls,
+                                         const std::string& solver_options_json) {
     const ShardCase& c = ls.shard.case_info;
     get_case_.bind(1, c.key);
     if (get_case_.step()) {
       const std::int64_t id = get_case_.column_int(0);
       get_case_.reset();
-      return id;
+      return {id, false};
     }
     get_case_.reset();
     const std::int64_t configuration_id = configuration_row(c.configuration);
@@ -184,13 +204,14 @@ class BatchWriter {
     } else {
       add_case_.bind(10, c.motion.dump());
     }
-    add_case_.bind(11, c.solver_options.dump()).bind(12, c.code_version).run();
-    get_case_.bind(1, c.key);
-    return id_of(get_case_);
+    add_case_.bind(11, solver_options_json).bind(12, c.code_version).run();
+    // The case was absent a moment ago in this same write transaction, so the insert happened.
+    return {db_.connection().last_insert_rowid(), true};
   }
 
   std::int64_t add_run(const LoadedShard& ls, const std::string& rk, std::int64_t case_id,
-                       const std::string& now) {
+                       const std::string& now, const std::string& solver_options_json,
+                       bool current) {
     const ShardRun& r = ls.shard.run;
     add_run_.bind(1, rk)
         .bind(2, case_id)
@@ -203,10 +224,11 @@ class BatchWriter {
         .bind(9, r.host)
         .bind(10, r.vft_version)
         .bind(11, r.git_sha)
-        .bind(12, ls.shard.case_info.solver_options.dump())
+        .bind(12, solver_options_json)
         .bind(13, r.convergence.dump())
-        .bind(14, relative_to(ls.path, folder_))
+        .bind(14, relative_path(ls.path))
         .bind(15, now)
+        .bind(16, current ? 1 : 0)
         .run();
     const std::int64_t run_id = db_.connection().last_insert_rowid();
     for (const auto& d : ls.shard.derivatives) {
@@ -221,7 +243,7 @@ class BatchWriter {
     for (const auto& h : ls.shard.hdf5) {
       add_hdf5_.bind(1, run_id)
           .bind(2, h.role)
-          .bind(3, relative_to(shard_folder / h.file, folder_))
+          .bind(3, relative_path(shard_folder / h.file))
           .bind(4, h.dataset)
           .run();
     }
@@ -259,6 +281,20 @@ class BatchWriter {
     return 1 + s.results->components.size();
   }
 
+  // Path relative to the database folder. fs::absolute asks the kernel for the working directory,
+  // so the folder part is worked out once per folder in a batch.
+  std::string relative_path(const fs::path& p) {
+    const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
+    auto it = relative_folders_.find(parent.native());
+    if (it == relative_folders_.end()) {
+      it = relative_folders_.emplace(parent.native(), relative_to(parent, folder_)).first;
+    }
+    const std::string& folder = it->second;
+    const std::string name = p.filename().generic_string();
+    if (folder.empty() || folder == ".") return name;
+    return folder + "/" + name;
+  }
+
   void update_current(std::int64_t case_id) {
     best_run_.bind(1, case_id);
     const std::int64_t best = id_of(best_run_);
@@ -267,8 +303,17 @@ class BatchWriter {
     set_current_.bind(1, best).run();
   }
 
+  struct StoredMesh {
+    std::int64_t id, level, node_count;
+  };
+
   Database& db_;
   fs::path folder_;
+  // Rows already looked up in this transaction (the writer lives for one transaction).
+  std::map<std::string, std::int64_t> aircraft_ids_;
+  std::map<std::string, std::int64_t> configuration_ids_;
+  std::map<std::string, StoredMesh> meshes_;
+  std::map<std::string, std::string> relative_folders_;
   Statement find_run_, add_aircraft_, get_aircraft_, add_configuration_, get_configuration_,
       add_store_, add_deflection_, add_mesh_, get_mesh_, add_case_, get_case_, add_run_,
       add_result_, add_derivative_, add_hdf5_, best_run_, clear_current_, set_current_;

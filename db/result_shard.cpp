@@ -60,34 +60,55 @@ Coefficients with_wind_axes(const AeroCoefficients& body, double alpha_deg, doub
 namespace {
 
 json coefficients_json(const Coefficients& c) {
-  return {{"CX", c.CX}, {"CY", c.CY}, {"CZ", c.CZ}, {"Cl", c.Cl},          {"Cm", c.Cm},
-          {"Cn", c.Cn}, {"CL", c.CL}, {"CD", c.CD}, {"CY_wind", c.CY_wind}};
+  json j = json::object();
+  j["CX"] = c.CX;
+  j["CY"] = c.CY;
+  j["CZ"] = c.CZ;
+  j["Cl"] = c.Cl;
+  j["Cm"] = c.Cm;
+  j["Cn"] = c.Cn;
+  j["CL"] = c.CL;
+  j["CD"] = c.CD;
+  j["CY_wind"] = c.CY_wind;
+  return j;
 }
 
+// Built field by field with moves: the initializer-list form of nlohmann::json copies every
+// nested value, and this function runs for every shard ingested (the case key and the run key).
 json case_json_without_key(const ShardCase& c) {
   json stores = json::array();
   for (const auto& s : c.configuration.stores) {
-    stores.push_back(
-        {{"station", s.station}, {"store", s.store}, {"fuel_fraction", s.fuel_fraction}});
+    json e = json::object();
+    e["station"] = s.station;
+    e["store"] = s.store;
+    e["fuel_fraction"] = s.fuel_fraction;
+    stores.push_back(std::move(e));
   }
-  json condition = {{"mach", c.condition.mach},
-                    {"alpha_deg", c.condition.alpha_deg},
-                    {"beta_deg", c.condition.beta_deg}};
+  json condition = json::object();
+  condition["mach"] = c.condition.mach;
+  condition["alpha_deg"] = c.condition.alpha_deg;
+  condition["beta_deg"] = c.condition.beta_deg;
   if (c.condition.altitude_m) condition["altitude_m"] = *c.condition.altitude_m;
   if (c.condition.reynolds) condition["reynolds"] = *c.condition.reynolds;
-  return {
-      {"kind", std::string(to_string(c.kind))},
-      {"configuration",
-       {{"aircraft", c.configuration.aircraft},
-        {"name", c.configuration.name},
-        {"loadout", c.configuration.loadout},
-        {"stores", stores},
-        {"deflections_deg", c.configuration.deflections_deg}}},
-      {"mesh", {{"hash", c.mesh.hash}, {"level", c.mesh.level}, {"node_count", c.mesh.node_count}}},
-      {"condition", condition},
-      {"motion", c.motion},
-      {"solver_options", c.solver_options},
-      {"code_version", c.code_version}};
+  json configuration = json::object();
+  configuration["aircraft"] = c.configuration.aircraft;
+  configuration["name"] = c.configuration.name;
+  configuration["loadout"] = c.configuration.loadout;
+  configuration["stores"] = std::move(stores);
+  configuration["deflections_deg"] = c.configuration.deflections_deg;
+  json mesh = json::object();
+  mesh["hash"] = c.mesh.hash;
+  mesh["level"] = c.mesh.level;
+  mesh["node_count"] = c.mesh.node_count;
+  json j = json::object();
+  j["kind"] = std::string(to_string(c.kind));
+  j["configuration"] = std::move(configuration);
+  j["mesh"] = std::move(mesh);
+  j["condition"] = std::move(condition);
+  j["motion"] = c.motion;
+  j["solver_options"] = c.solver_options;
+  j["code_version"] = c.code_version;
+  return j;
 }
 
 // Timestamps sort as text in the database, so they must all have this one shape.
@@ -275,54 +296,66 @@ ShardResults read_results(JsonFields f) {
 
 }  // namespace
 
+// Field by field with moves, as case_json_without_key: run_key hashes this for every shard.
 json to_json(const ResultShard& s) {
   json c = case_json_without_key(s.case_info);
   c["key"] = s.case_info.key;
   const ShardRun& r = s.run;
-  json run = {{"status", std::string(to_string(r.status))},
-              {"started_at", r.started_at},
-              {"finished_at", r.finished_at},
-              {"wall_time_s", r.wall_time_s},
-              {"ranks", r.ranks},
-              {"host", r.host},
-              {"vft_version", r.vft_version},
-              {"git_sha", r.git_sha},
-              {"convergence", r.convergence}};
+  json run = json::object();
+  run["status"] = std::string(to_string(r.status));
+  run["started_at"] = r.started_at;
+  run["finished_at"] = r.finished_at;
+  run["wall_time_s"] = r.wall_time_s;
+  run["ranks"] = r.ranks;
+  run["host"] = r.host;
+  run["vft_version"] = r.vft_version;
+  run["git_sha"] = r.git_sha;
+  run["convergence"] = r.convergence;
   if (!r.failure_reason.empty()) run["failure_reason"] = r.failure_reason;
-  json j = {{"format", std::string(kShardFormat)},
-            {"version", kShardFormatVersion},
-            {"case", c},
-            {"run", run}};
+  json j = json::object();
+  j["format"] = std::string(kShardFormat);
+  j["version"] = kShardFormatVersion;
+  j["case"] = std::move(c);
+  j["run"] = std::move(run);
   if (s.results) {
     const ReferenceGeometry& g = s.results->reference;
     json comps = json::object();
     for (const auto& [name, co] : s.results->components) comps[name] = coefficients_json(co);
-    j["results"] = {
-        {"reference",
-         {{"area_m2", g.area_m2},
-          {"span_m", g.span_m},
-          {"chord_m", g.chord_m},
-          {"moment_reference_m",
-           {g.moment_reference_m.x(), g.moment_reference_m.y(), g.moment_reference_m.z()}}}},
-        {"total", coefficients_json(s.results->total)},
-        {"components", comps}};
+    json reference = json::object();
+    reference["area_m2"] = g.area_m2;
+    reference["span_m"] = g.span_m;
+    reference["chord_m"] = g.chord_m;
+    json mrp = json::array();
+    for (int i = 0; i < 3; ++i) mrp.push_back(g.moment_reference_m(i));
+    reference["moment_reference_m"] = std::move(mrp);
+    json results = json::object();
+    results["reference"] = std::move(reference);
+    results["total"] = coefficients_json(s.results->total);
+    results["components"] = std::move(comps);
+    j["results"] = std::move(results);
   }
   if (!s.derivatives.empty()) {
     json d = json::array();
     for (const auto& dd : s.derivatives) {
-      json e = {{"name", dd.name}, {"value", dd.value}};
+      json e = json::object();
+      e["name"] = dd.name;
+      e["value"] = dd.value;
       if (dd.reduced_frequency) e["reduced_frequency"] = *dd.reduced_frequency;
       if (dd.amplitude_deg) e["amplitude_deg"] = *dd.amplitude_deg;
-      d.push_back(e);
+      d.push_back(std::move(e));
     }
-    j["dynamic_derivatives"] = d;
+    j["dynamic_derivatives"] = std::move(d);
   }
   if (!s.hdf5.empty()) {
     json h = json::array();
     for (const auto& p : s.hdf5) {
-      h.push_back({{"role", p.role}, {"file", p.file.generic_string()}, {"dataset", p.dataset}});
+      json e = json::object();
+      e["role"] = p.role;
+      e["file"] = p.file.generic_string();
+      e["dataset"] = p.dataset;
+      h.push_back(std::move(e));
     }
-    j["hdf5"] = h;
+    j["hdf5"] = std::move(h);
   }
   return j;
 }

@@ -21,6 +21,29 @@ void expect_same(const ResultShard& a, const ResultShard& b) {
   EXPECT_EQ(run_key(a), run_key(b));
 }
 
+// Case and run keys are the database's identity of a result: a stored key that changed with a
+// code change would make the next ingest of the same shard a new run. These are the keys of
+// vft 0.1.0 (computed by the shard code of 2026-12-13); any change to how a shard is turned into
+// JSON must keep them, or come with a schema migration.
+TEST(ResultShard, KeysAreStableAcrossCodeVersions) {
+  ShardSpec plain;
+  const ResultShard s = make_shard(plain);
+  EXPECT_EQ(case_key(s.case_info),
+            "3c19e06303102241397780de4b0af6920c092446f004a4d86a978e49c17c063e");
+  EXPECT_EQ(run_key(s), "4d9db5b723f9484cfd35189b4b75a99244e798a8c22684ded6ed7981d14abc93");
+
+  ShardSpec moving;
+  moving.kind = CaseKind::forced_oscillation;
+  moving.configuration = "tanks";
+  ResultShard m = make_shard(moving);
+  m.derivatives.push_back({"Cm_q_plus_Cm_alphadot", -4.25, 0.1, 1.0});
+  m.derivatives.push_back({"Cm_alpha", -0.5, std::nullopt, std::nullopt});
+  m.hdf5.push_back({"time_history", "run.h5", "/history/Cm"});
+  EXPECT_EQ(case_key(m.case_info),
+            "859dd65dd2bfa40b5d9af6cb5329cc80e3344eb3876659b16f56f6568a532331");
+  EXPECT_EQ(run_key(m), "b34965832ad15c465c0365a016da6158ee702379298a6d70e74cf7ddbbd7b192");
+}
+
 TEST(ResultShard, WritesAndReadsBackEveryField) {
   ScratchFolder dir("shard");
   ShardSpec spec;
