@@ -40,10 +40,15 @@ test-main: build slurm-local
 slurm-local:
 	@bash scripts/slurm-local
 
+# The sanitizer stage builds only what `ctest -L unit` runs (target vft_unit_tests), at -O1 with
+# line tables: AddressSanitizer's recommended level, about twice as fast as -O0 when the tests
+# run, and the stacks in its reports still name file and line. Asserts stay on (no NDEBUG).
+SANITIZE_CXX_FLAGS ?= -O1 -g1
+
 test-sanitize: deps
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DVFT_SANITIZE=ON \
-	  -DVFT_BUILD_BENCH=OFF $(CMAKE_FLAGS) >/dev/null
-	@cmake --build $(ASAN_BUILD) -j $(JOBS)
+	  -DCMAKE_CXX_FLAGS_DEBUG="$(SANITIZE_CXX_FLAGS)" -DVFT_BUILD_BENCH=OFF $(CMAKE_FLAGS) >/dev/null
+	@cmake --build $(ASAN_BUILD) -j $(JOBS) --target vft_unit_tests
 	cd $(ASAN_BUILD) && ctest -L unit --output-on-failure -j $(JOBS)
 
 bench: deps

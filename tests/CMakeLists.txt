@@ -8,8 +8,9 @@
 #               over 10 minutes); the same code paths run there in the smaller unit tests
 #   slurm       need the local SLURM started by scripts/slurm-local
 #   integration campaigns run end to end by the vft executable with real solver cases (local
-#               executor, SIGKILL and resume trials): like verification, left out of the sanitizer
-#               stage, where each case's `vft solve` runs 50 times slower
+#               executor, SIGKILL and resume trials), and the database under real `vft db`
+#               processes (8 concurrent ingests, SIGKILL trials): like verification, left out of
+#               the sanitizer stage, where each case's `vft solve` runs 50 times slower
 include(GoogleTest)
 
 # vft_add_gtest(<name> LABELS <labels...> SOURCES <files...> LIBS <targets...>)
@@ -29,6 +30,9 @@ function(vft_add_gtest name)
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
     PROPERTIES LABELS "${ARG_LABELS}"
     DISCOVERY_TIMEOUT 60)
+  if("unit" IN_LIST ARG_LABELS)
+    set_property(GLOBAL APPEND PROPERTY VFT_UNIT_TEST_TARGETS ${name})
+  endif()
 endfunction()
 
 # vft_add_mpi_gtest(<name> RANKS <n...> SOURCES <files...> LIBS <targets...>): one CTest test per
@@ -143,7 +147,11 @@ file(GLOB DB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/db/*.cpp
 vft_add_gtest(vft_db_tests LABELS unit SOURCES ${DB_TEST_SOURCES} LIBS vft_db vft_flightsim)
 file(GLOB DB_PROCESS_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/db/processes/*.cpp)
-vft_add_gtest(vft_db_process_tests LABELS unit SOURCES ${DB_PROCESS_TEST_SOURCES} LIBS vft_db)
+# Label integration: they start hundreds of vft processes (8 concurrent ingests of 1,000 shards,
+# 20 SIGKILL trials), 6 minutes under the sanitizers; the sanitizer stage covers the same ingest
+# code in-process through vft_db_tests.
+vft_add_gtest(vft_db_process_tests LABELS integration SOURCES ${DB_PROCESS_TEST_SOURCES}
+  LIBS vft_db)
 if(TARGET vft_db_process_tests)
   add_dependencies(vft_db_process_tests vft)
   target_compile_definitions(vft_db_process_tests PRIVATE VFT_EXECUTABLE="$<TARGET_FILE:vft>")
@@ -198,3 +206,10 @@ vft_add_gtest(vft_sweeps_validation_tests LABELS validation
 file(GLOB SWEEPS_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/mpi/*.cpp)
 vft_add_mpi_gtest(vft_sweeps_mpi_tests RANKS 1 2 SOURCES ${SWEEPS_MPI_TEST_SOURCES}
   LIBS vft_sweeps)
+
+# vft_unit_tests builds just what `ctest -L unit` runs (every suite labelled unit, and vft, which
+# the CLI suites call): the sanitizer stage builds this target, not the validation, verification,
+# integration, MPI and SLURM programs it never runs. Keep this block last, after every suite.
+get_property(_unit_targets GLOBAL PROPERTY VFT_UNIT_TEST_TARGETS)
+add_custom_target(vft_unit_tests)
+add_dependencies(vft_unit_tests ${_unit_targets} vft)
