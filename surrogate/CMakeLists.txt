@@ -3,7 +3,8 @@ add_library(vft_surrogate STATIC
   bspline.cpp
   model.cpp
   fit.cpp
-  model_file.cpp)
+  model_file.cpp
+  daveml_export.cpp)
 vft_target_defaults(vft_surrogate)
 target_link_libraries(vft_surrogate PUBLIC vft_core vft_db nlohmann_json::nlohmann_json
                                     PRIVATE Ceres::ceres)

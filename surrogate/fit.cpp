@@ -154,8 +154,16 @@ void row_weights(const SurrogateModel& model, const std::vector<std::size_t>& gr
             out.end());
 }
 
-ceres::LinearSolverType pick_linear_solver(ceres::Solver::Options& o, int parameters) {
-  if (parameters > 300) {
+ceres::LinearSolverType pick_linear_solver(ceres::Solver::Options& o, int parameters,
+                                           std::size_t residuals, double product_terms) {
+  // Small problems (QR work below 1e8 flops): dense QR; then sparse Cholesky while forming J^T J
+  // is cheap (below 3e7 block products); larger ones: conjugate gradients on the
+  // normal equations (CGNR) with a Jacobi preconditioner, which needs only products with the
+  // Jacobian. Sparse Cholesky would form J^T J symbolically from 1x1 blocks: (4^d)^2 products per
+  // data row, 26 million for 6,000 rows of a 3-D term, seconds of sorting before any arithmetic.
+  const double p = parameters;
+  if (static_cast<double>(residuals) * p * p < 1e8) return ceres::DENSE_QR;
+  if (product_terms < 3e7) {
     if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
       o.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
       return ceres::SPARSE_NORMAL_CHOLESKY;
@@ -165,7 +173,11 @@ ceres::LinearSolverType pick_linear_solver(ceres::Solver::Options& o, int parame
       return ceres::SPARSE_NORMAL_CHOLESKY;
     }
   }
-  return ceres::DENSE_QR;
+  o.preconditioner_type = ceres::JACOBI;
+  o.max_linear_solver_iterations = 2000;
+  o.min_linear_solver_iterations = 1;
+  o.eta = 1e-10;  // CG forcing tolerance: the linear step to round-off, as a direct solve
+  return ceres::CGNR;
 }
 
 // Fits the terms `group` of `model` to `rows` in place.
@@ -199,11 +211,13 @@ CoefficientFitSummary fit_group(SurrogateModel& model, const std::vector<std::si
   if (options.loss == RobustLoss::cauchy) loss = std::make_unique<ceres::CauchyLoss>(scale);
 
   std::vector<std::pair<int, double>> w;
+  double product_terms = 0;
   std::vector<double*> blocks;
   std::vector<double> weights;
   auto add = [&](const std::vector<std::pair<int, double>>& ws, double target,
                  ceres::LossFunction* l) {
     if (ws.empty()) return;
+    product_terms += static_cast<double>(ws.size()) * static_cast<double>(ws.size());
     blocks.clear();
     weights.clear();
     for (const auto& [k, wk] : ws) {
@@ -279,7 +293,8 @@ CoefficientFitSummary fit_group(SurrogateModel& model, const std::vector<std::si
   }
 
   ceres::Solver::Options so;
-  so.linear_solver_type = pick_linear_solver(so, total);
+  so.linear_solver_type = pick_linear_solver(
+      so, total, static_cast<std::size_t>(problem.NumResidualBlocks()), product_terms);
   so.max_num_iterations = options.max_iterations;
   // The problem is linear but for the robust loss: start as Gauss-Newton (a huge trust region),
   // which solves the plain least-squares problem in one step.
