@@ -1,4 +1,8 @@
-# vft_sweeps: static sweeps, forced oscillations, coupled runs. No sources yet (the sweeps issue).
-add_library(vft_sweeps INTERFACE)
+# vft_sweeps: static sweeps, forced oscillations, coupled runs. Sources by name (other parts of the
+# sweeps issue add theirs here).
+add_library(vft_sweeps STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/fourier.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/forced_oscillation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/static_sweep.cpp)
 vft_target_defaults(vft_sweeps)
-target_link_libraries(vft_sweeps INTERFACE vft_core vft_solver vft_flightsim vft_db)
+target_link_libraries(vft_sweeps PUBLIC vft_core vft_solver vft_flightsim vft_db)
