@@ -26,6 +26,7 @@
 #include "core/atmosphere.hpp"
 #include "core/version.hpp"
 #include "db/result_shard.hpp"
+#include "sweeps/static_sweep.hpp"
 
 namespace vft::cli {
 
@@ -228,38 +229,59 @@ int run_task(const std::string& file, std::size_t index) {
   }
   const auto in_database = database_current_runs(l.spec);
   const Task& task = l.plan.tasks[index];
-  std::optional<fs::path> warm_from;
-  bool any_failed = false;
+  // The task's cases are one static chain (or one unsteady case): sweeps/ orders them for
+  // continuation and restarts each from its nearest converged neighbour; a failed case never
+  // stops the others.
+  std::vector<sweeps::StaticPoint> points;
+  std::vector<sweeps::PointState> initial;
   for (std::size_t i : task.cases) {
     const Case& c = l.plan.cases[i];
+    points.push_back({c.mach, c.alpha_deg, c.beta_deg});
     const CaseStatus before = case_status(l.work, c, index, in_database);
-    if (before.state == CaseState::done) {
-      std::cout << fmt::format("case {}: done already\n", c.id);
-      if (l.spec.solver.warm_start) warm_from = l.work.case_dir(c.id) / "output";
+    if (before.state != CaseState::done) {
+      initial.push_back(sweeps::PointState::pending);
       continue;
+    }
+    std::cout << fmt::format("case {}: done already\n", c.id);
+    // Done from an earlier run: a restart source only while its flow solution is still on disk
+    // (a case known only from the database has none).
+    const bool restartable =
+        l.spec.solver.warm_start && fs::exists(l.work.case_dir(c.id) / "output" / "checkpoint.h5");
+    initial.push_back(restartable ? sweeps::PointState::converged
+                                  : sweeps::PointState::unconverged);
+  }
+  const sweeps::RunPoint run_point = [&](std::size_t k, std::optional<std::size_t> from) {
+    const Case& c = l.plan.cases[task.cases[k]];
+    std::optional<fs::path> warm_from;
+    if (from && l.spec.solver.warm_start) {
+      warm_from = l.work.case_dir(l.plan.cases[task.cases[*from]].id) / "output";
     }
     write_file_atomically(
         l.work.running_marker(c.id),
         fmt::format("pid {} on {} since {}\n", ::getpid(), host_name(), db::utc_timestamp_now()));
-    std::cout << fmt::format("case {}: {} {} mach {:g} alpha {:g} beta {:g}\n", c.id,
+    std::cout << fmt::format("case {}: {} {} mach {:g} alpha {:g} beta {:g}{}\n", c.id,
                              sweep_kind_name(c.kind), c.configuration, c.mach, c.alpha_deg,
-                             c.beta_deg)
+                             c.beta_deg, warm_from ? " (warm start)" : "")
               << std::flush;
     const db::ResultShard shard = run_case(l.spec, c, l.work, warm_from);
     db::write_result_shard(l.work.shard(c.id), shard);
     std::error_code ec;
     fs::remove(l.work.running_marker(c.id), ec);
     const bool ok = shard.run.status == db::RunStatus::ok;
+    // The solver's own verdict (stopped at the residual drop, or at its iteration limit).
+    const bool converged = ok && shard.run.convergence.value("converged", true);
     std::cout << fmt::format("case {}: {}{}\n", c.id,
-                             ok ? "ok" : "failed: ", shard.run.failure_reason)
+                             !ok ? "failed: " : (converged ? "ok" : "ok, not converged"),
+                             shard.run.failure_reason)
               << std::flush;
-    any_failed = any_failed || !ok;
-    warm_from = ok && l.spec.solver.warm_start
-                    ? std::optional<fs::path>(l.work.case_dir(c.id) / "output")
-                    : std::nullopt;
-    if (InterruptGuard::requested()) return kExitInterrupted;
-  }
-  return any_failed ? kExitCasesFailed : 0;
+    if (!ok) return sweeps::PointOutcome{sweeps::PointState::failed, shard.run.failure_reason};
+    if (!converged) return sweeps::PointOutcome{sweeps::PointState::unconverged, "iteration limit"};
+    return sweeps::PointOutcome{sweeps::PointState::converged, ""};
+  };
+  const sweeps::SweepReport report = sweeps::run_static_sweep(
+      points, run_point, initial, [] { return InterruptGuard::requested(); });
+  if (InterruptGuard::requested()) return kExitInterrupted;
+  return report.count(sweeps::PointState::failed) > 0 ? kExitCasesFailed : 0;
 }
 
 void print_plan(const Loaded& l, const std::vector<fs::path>& calibrate_from) {

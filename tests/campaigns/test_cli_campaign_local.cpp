@@ -70,6 +70,24 @@ TEST(CampaignCli, RunRecordsEveryCaseAndResubmitRerunsOnlyFailures) {
   }
   ASSERT_FALSE(failed_times.empty());
 
+  // Continuation (sweeps/static_sweep.hpp): each chain of the good configuration (alpha 0-1 and
+  // 2-3) starts cold at its least alpha; the next point restarts from it only if it converged.
+  std::map<double, nlohmann::json> good;
+  for (const Case& c : l.plan.cases) {
+    const db::ResultShard sh = db::read_result_shard(work.shard(c.id));
+    if (c.configuration == "good" && sh.run.status == db::RunStatus::ok) {
+      good[c.alpha_deg] = sh.run.convergence;
+    }
+  }
+  if (solver_available()) {
+    ASSERT_EQ(good.size(), 4u);
+    for (const double first : {0.0, 2.0}) {
+      EXPECT_FALSE(good[first].value("warm_started", true)) << "alpha " << first;
+      EXPECT_EQ(good[first + 1].value("warm_started", false), good[first].value("converged", false))
+          << "alpha " << first + 1;
+    }
+  }
+
   const CapturedRun again = vft({"campaign", "resubmit", file.string(), "--failed", "-j", "2"});
   EXPECT_NE(again.output.find(fmt::format("({} case(s) done already)", done_times.size())),
             std::string::npos)
