@@ -7,3 +7,4 @@ foreach(src ${VFT_BENCH_SOURCES})
                                         benchmark::benchmark_main
                                         vft_compile_options)
 endforeach()
+target_link_libraries(bench_surrogate PRIVATE vft_surrogate)

@@ -21,4 +21,6 @@ void register_mesh_command(CLI::App& app);       // cli/mesh_command.cpp
 void register_db_commands(CLI::App& app);        // cli/db_command.cpp
 void register_campaign_commands(CLI::App& app);  // cli/campaign_command.cpp
 
+void register_surrogate_commands(CLI::App& app);  // cli/surrogate_command.cpp
+
 }  // namespace vft::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   vft::cli::register_mesh_command(app);
   vft::cli::register_db_commands(app);
   vft::cli::register_campaign_commands(app);
+  vft::cli::register_surrogate_commands(app);
 
   try {
     app.parse(argc, argv);

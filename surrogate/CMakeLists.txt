@@ -4,7 +4,9 @@ add_library(vft_surrogate STATIC
   model.cpp
   fit.cpp
   model_file.cpp
-  daveml_export.cpp)
+  daveml_export.cpp
+  database_source.cpp
+  spec.cpp)
 vft_target_defaults(vft_surrogate)
 target_link_libraries(vft_surrogate PUBLIC vft_core vft_db nlohmann_json::nlohmann_json
                                     PRIVATE Ceres::ceres)

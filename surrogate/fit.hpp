@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -110,5 +111,18 @@ ErrorStats measure_errors(const AeroModel& model, const std::vector<StaticPoint>
 // `range` is that of all points.
 ErrorStats cross_validate(const ModelSpec& spec, const Dataset& data, const FitOptions& options,
                           int folds, std::vector<double>* per_point_abs_error = nullptr);
+
+// The structure `vft surrogate fit` builds from the data: one static term per coefficient over
+// the inputs that vary among alpha, beta, Mach and the first varying deflection (at most four),
+// and a rate term S(alpha[, Mach]) per coefficient and rate that has derivative points. Knots
+// per variable from `knots` (SI), else the distinct data values when at most 25 (beta mirrored
+// about 0 for a symmetric configuration), else 12 evenly spaced. std::invalid_argument when a
+// second deflection varies (the automatic structure does not combine them).
+ModelSpec automatic_spec(const Dataset& data,
+                         const std::map<AeroVariable, std::vector<double>>& knots,
+                         bool symmetric_configuration);
+
+// The structure of a fitted model (its axes and terms), to refit it to other data.
+ModelSpec spec_of(const SurrogateModel& model, bool symmetric_configuration);
 
 }  // namespace vft::surrogate

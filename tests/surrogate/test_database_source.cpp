@@ -1,0 +1,58 @@
+// Fitting data from a real aero database (db/ ingest and query): static results and
+// forced-oscillation derivatives of one configuration, mirror images, the automatic structure.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+#include "surrogate/database_source.hpp"
+#include "tests/surrogate/surrogate_db.hpp"
+
+namespace vft::surrogate {
+namespace {
+
+using testing::truth;
+
+class DatabaseSource : public ::testing::Test {
+ protected:
+  db::test::ScratchFolder dir_{"surrogate"};
+  void SetUp() override { testing::write_test_database(dir_ / "aero.db"); }
+};
+
+TEST_F(DatabaseSource, FitsTheStoredResultsOfAConfiguration) {
+  db::Database database(dir_ / "aero.db", false);
+  db::QueryFilter f;
+  f.configuration = "clean";
+  DatabaseData d = dataset_from_database(database, f);
+  ASSERT_EQ(d.data.points.size(), 54u);
+  ASSERT_EQ(d.data.derivatives.size(), 12u);  // Cm_q and Cl_p at 6 alphas
+  EXPECT_EQ(d.skipped_derivatives, 6u);       // Cn_beta_dyn is not a rate derivative
+  EXPECT_DOUBLE_EQ(d.reference.span_m, 9.144);
+  add_mirror_images(d.data);
+  EXPECT_EQ(d.data.points.size(), 54u + 36u);
+  const ModelSpec spec = automatic_spec(d.data, {}, true);
+  ASSERT_EQ(spec.axes.size(), 3u);                 // alpha, beta (mirrored), Mach
+  EXPECT_EQ(spec.axes[1].breakpoints.size(), 5u);  // -8 -4 0 4 8 deg
+  EXPECT_EQ(spec.terms.size(), 8u);
+  const SurrogateAeroModel m(fit_model(spec, d.data, FitOptions{}), d.reference, "db");
+  AeroInput in;
+  in.alpha_rad = 6 * units::deg;  // between stored points
+  in.beta_rad = -2 * units::deg;
+  in.mach = 0.7;
+  in.q_hat = 0.01;
+  in.p_hat = 0.02;
+  const AeroCoefficients c = m.evaluate(in);
+  const auto t = truth(0.7, 6, -2);
+  // Inside the spline space: the light smoothing and the robust loss leave round-off-level
+  // error on these smooth data; 1e-4 is 1e-4 of the ranges (CZ spans 1.7).
+  EXPECT_NEAR(c.CX, t[0], 1e-4);
+  EXPECT_NEAR(c.CY, t[1], 1e-4);
+  EXPECT_NEAR(c.CZ, t[2], 1e-4);
+  EXPECT_NEAR(c.Cl, t[3] + 0.02 * -0.3, 1e-4);
+  EXPECT_NEAR(c.Cm, t[4] + 0.01 * (-5.0 - 0.6), 1e-4);
+  EXPECT_NEAR(c.Cn, t[5], 1e-4);
+  f.configuration = "no such configuration";
+  EXPECT_THROW(dataset_from_database(database, f), InputError);
+}
+
+}  // namespace
+}  // namespace vft::surrogate
