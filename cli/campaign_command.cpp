@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -79,8 +80,9 @@ std::array<double, 3> body_to_mesh(const CampaignSpec& spec, const Eigen::Vector
   return {body_m.x() / s, body_m.y() / s, body_m.z() / s};
 }
 
-// The solver's case file of a static case (keys of solver/case/case_file.hpp, docs/solver.md).
-void write_static_case_file(const CampaignSpec& spec, const Case& c, const fs::path& file,
+// The solver's case file of a static or forced-oscillation case (keys of
+// solver/case/case_file.hpp, docs/solver.md).
+void write_solver_case_file(const CampaignSpec& spec, const Case& c, const fs::path& file,
                             const fs::path& output_dir, const std::optional<fs::path>& warm_from) {
   const AtmosphereState air = standard_atmosphere(c.altitude_m);
   const auto& ref = spec.aircraft.reference;
@@ -121,6 +123,19 @@ void write_static_case_file(const CampaignSpec& spec, const Case& c, const fs::p
       {"convergence", toml::table{{"max_iterations", spec.solver.max_iterations},
                                   {"residual_drop_orders", spec.solver.residual_drop_orders}}},
       {"output", output}};
+  if (c.kind == SweepKind::forced_oscillation) {
+    // sweeps/forced_oscillation.hpp through `vft solve`: the sweep's motion (its keys in the
+    // case identity's motion JSON), dual time steps of steps_per_cycle per period, and at most
+    // `cycles` cycles (at least 2, to judge periodicity).
+    const auto& m = c.shard_case.motion;
+    const int cycles = m.at("cycles").get<int>();
+    doc.insert("unsteady", toml::table{{"steps_per_period", m.at("steps_per_cycle").get<int>()}});
+    doc.insert("motion", toml::table{{"kind", m.at("axis").get<std::string>()},
+                                     {"amplitude_deg", m.at("amplitude_deg").get<double>()},
+                                     {"reduced_frequency", m.at("reduced_frequency").get<double>()},
+                                     {"min_cycles", std::min(2, cycles)},
+                                     {"max_cycles", cycles}});
+  }
   std::ostringstream text;
   text << "# Written by `vft campaign run-task` for case " << c.id << "\n" << doc << "\n";
   write_file_atomically(file, text.str());
@@ -149,7 +164,7 @@ db::ResultShard run_case(const CampaignSpec& spec, const Case& c, const WorkDir&
   for (const auto& k : spec.configurations) {
     if (k.name == c.configuration) config = &k;
   }
-  if (c.kind != SweepKind::static_sweep) {
+  if (c.kind != SweepKind::static_sweep && c.kind != SweepKind::forced_oscillation) {
     fail(fmt::format("{} cases run through sweeps/, which `vft campaign run-task` cannot call yet",
                      sweep_kind_name(c.kind)));
   } else if (config && c.deflections_deg != config->deflections_deg) {
@@ -159,7 +174,7 @@ db::ResultShard run_case(const CampaignSpec& spec, const Case& c, const WorkDir&
     const fs::path solver_shard = dir / "solver.shard.json";
     std::error_code ec;
     fs::remove(solver_shard, ec);
-    write_static_case_file(spec, c, case_file, dir / "output", warm_from);
+    write_solver_case_file(spec, c, case_file, dir / "output", warm_from);
     std::vector<std::string> argv;
     if (spec.resources.ranks_per_case > 1) {
       argv = {"mpiexec", "-n", std::to_string(spec.resources.ranks_per_case)};

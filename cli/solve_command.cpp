@@ -1,5 +1,6 @@
-// `mpirun -n N vft solve CASE.toml`: one steady CFD case (docs/solver.md) with a progress line
-// per iteration on rank 0, the outputs of the case file, and a JSON summary (result.json in the
+// `mpirun -n N vft solve CASE.toml`: one CFD case (docs/solver.md): steady, or with a [motion] a
+// forced oscillation with its dynamic derivatives (sweeps/); a progress line per iteration on
+// rank 0, the outputs of the case file, and a JSON summary (result.json in the
 // output directory, or --summary FILE). Exit status: 0 converged or stopped at max_iterations
 // (the summary says which), 2 bad input, 3 diverged (with the diagnosis on one line).
 #include <fmt/format.h>
@@ -10,11 +11,13 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/oscillation_summary.hpp"
 #include "cli/solve_summary.hpp"
 #include "core/error.hpp"
 #include "solver/case/case_file.hpp"
 #include "solver/parallel/mpi_session.hpp"
 #include "solver/steady/run_case.hpp"
+#include "sweeps/forced_oscillation.hpp"
 
 namespace vft::cli {
 namespace {
@@ -27,6 +30,30 @@ struct SolveOptions {
   int max_iterations = 0;
 };
 
+// A case with a [motion]: the forced oscillation of sweeps/ (steady start, dual time steps to
+// periodic loops, dynamic derivatives), its summary and shard.
+void run_oscillation(const SolveOptions& o, const solver::SolverCase& c, int rank) {
+  const std::string started_at = db::utc_timestamp_now();
+  const auto r = sweeps::run_forced_oscillation(c, MPI_COMM_WORLD, o.quiet ? nullptr : &std::cout);
+  if (rank != 0) return;
+  const std::filesystem::path path =
+      o.summary.empty() ? c.output.directory / "result.json" : std::filesystem::path(o.summary);
+  {
+    std::ofstream out(path);
+    out << oscillation_summary_json(c, r).dump(2) << '\n';
+  }
+  if (!o.shard.empty()) write_oscillation_shard(o.shard, c, r, started_at);
+  std::cout << fmt::format(
+      "{} {} after {} cycle(s) ({}), {} inner iterations, wall {:.1f} s on {} "
+      "rank(s)\n",
+      r.kind, "oscillation", r.cycles, r.periodic ? "periodic" : "not periodic", r.inner_iterations,
+      r.wall_s, r.ranks);
+  for (const auto& [name, value] : r.derivatives) {
+    std::cout << fmt::format("  {} = {:.6g} per rad\n", name, value);
+  }
+  std::cout << "summary: " << path.string() << '\n';
+}
+
 void run_solve(const SolveOptions& o) {
   // MPI for the duration of the command (the other commands never start it).
   solver::MpiSession mpi;
@@ -34,6 +61,10 @@ void run_solve(const SolveOptions& o) {
   try {
     auto c = solver::read_case_file(o.case_file);
     if (o.max_iterations > 0) c.convergence.max_iterations = o.max_iterations;
+    if (c.motion) {
+      run_oscillation(o, c, rank);
+      return;
+    }
     const auto result = solver::run_solver_case(c, MPI_COMM_WORLD, o.quiet ? nullptr : &std::cout);
     if (rank == 0) {
       const auto summary = solve_summary_json(c, result);
@@ -69,7 +100,9 @@ void run_solve(const SolveOptions& o) {
 void register_solve_command(CLI::App& app) {
   auto opt = std::make_shared<SolveOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "solve", "Run a steady CFD case (mpirun -n N vft solve CASE.toml); see docs/solver.md");
+      "solve",
+      "Run a CFD case, steady or a forced oscillation (mpirun -n N vft solve CASE.toml); see "
+      "docs/solver.md");
   cmd->add_option("case", opt->case_file, "case file (TOML)")->required();
   cmd->add_option("--summary", opt->summary, "JSON summary path (default OUTPUT_DIR/result.json)");
   cmd->add_option("--shard", opt->shard, "also write a database result shard (docs/database.md)");
