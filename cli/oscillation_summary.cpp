@@ -1,7 +1,5 @@
 #include "cli/oscillation_summary.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -87,11 +85,7 @@ void write_oscillation_shard(const std::filesystem::path& path, const solver::So
   s.run.finished_at = db::utc_timestamp_now();
   s.run.wall_time_s = r.wall_s;
   s.run.ranks = r.ranks;
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
-  s.run.host = host;
-  s.run.vft_version = std::string(vft::version());
-  s.run.git_sha = std::string(vft::git_sha());
+  fill_run_provenance(s.run);
   s.run.convergence = {{"cycles", r.cycles},
                        {"periodic", r.periodic},
                        {"last_cycle_change", r.cycle_change.empty() ? 0.0 : r.cycle_change.back()},

@@ -109,11 +109,7 @@ void write_solve_shard(const std::filesystem::path& path, const solver::SolverCa
                               std::chrono::duration<double>(r.wall_s)));
   s.run.wall_time_s = r.wall_s;
   s.run.ranks = r.ranks;
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
-  s.run.host = host;
-  s.run.vft_version = std::string(vft::version());
-  s.run.git_sha = std::string(vft::git_sha());
+  fill_run_provenance(s.run);
   s.run.convergence = {{"iterations", r.steady.iterations},
                        {"residual_drop_orders", r.steady.residual_drop_orders},
                        {"stop_reason", solver::name(r.steady.reason)},
@@ -147,12 +143,16 @@ void write_failed_solve_shard(const std::filesystem::path& path,
   s.run.failure_reason = reason;
   s.run.started_at = now;
   s.run.finished_at = now;
+  fill_run_provenance(s.run);
+  db::write_result_shard(path, s);
+}
+
+void fill_run_provenance(db::ShardRun& run) {
   char host[256] = {};
   gethostname(host, sizeof host - 1);
-  s.run.host = host;
-  s.run.vft_version = std::string(vft::version());
-  s.run.git_sha = std::string(vft::git_sha());
-  db::write_result_shard(path, s);
+  run.host = host;
+  run.vft_version = std::string(vft::version());
+  run.git_sha = std::string(vft::git_sha());
 }
 
 nlohmann::json solve_summary_json(const solver::SolverCase& c, const solver::CaseRunResult& r) {

@@ -16,6 +16,8 @@ db::ShardCase solve_shard_case(const solver::SolverCase& c, std::int64_t node_co
 // A shard of status failed (the run diverged): the case, the run and the reason, no results.
 void write_failed_solve_shard(const std::filesystem::path& path,
                               const std::filesystem::path& case_file, const std::string& reason);
+// Where and by what the run was made: host name, vft version, git sha.
+void fill_run_provenance(db::ShardRun& run);
 void write_solve_shard(const std::filesystem::path& path, const solver::SolverCase& c,
                        const solver::CaseRunResult& r);
 
