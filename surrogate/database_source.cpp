@@ -1,0 +1,117 @@
+#include "surrogate/database_source.hpp"
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+
+namespace vft::surrogate {
+
+namespace {
+
+AeroVariable surface_variable(const std::string& surface, const std::string& file) {
+  for (AeroVariable v : {AeroVariable::elevator, AeroVariable::aileron, AeroVariable::rudder,
+                         AeroVariable::leading_edge_flap, AeroVariable::trailing_edge_flap,
+                         AeroVariable::speedbrake}) {
+    if (vft::to_string(v) == surface) return v;
+  }
+  throw InputError({file, std::nullopt, std::nullopt, "deflections_deg." + surface},
+                   "unknown control surface (expected elevator, aileron, rudder, "
+                   "leading_edge_flap, trailing_edge_flap or speedbrake)");
+}
+
+AeroInput input_of(const db::ResultRow& r, const std::string& file) {
+  AeroInput in;
+  in.alpha_rad = r.alpha_deg * units::deg;
+  in.beta_rad = r.beta_deg * units::deg;
+  in.mach = r.mach;
+  for (const auto& [surface, value] : r.deflections_deg) {
+    set(in, surface_variable(surface, file), value * units::deg);
+  }
+  return in;
+}
+
+}  // namespace
+
+DatabaseData dataset_from_database(db::Database& database, db::QueryFilter filter) {
+  const std::string file = database.file().string();
+  DatabaseData out;
+  filter.status = db::RunStatus::ok;
+  filter.all_runs = false;
+  db::QueryFilter statics = filter;
+  statics.kind = db::CaseKind::static_case;
+  bool have_reference = false;
+  for (const db::ResultRow& r : db::query_results(database, statics)) {
+    if (!r.coefficients) continue;
+    StaticPoint p;
+    p.input = input_of(r, file);
+    const db::Coefficients& c = *r.coefficients;
+    p.value = {c.CX, c.CY, c.CZ, c.Cl, c.Cm, c.Cn};
+    out.data.points.push_back(p);
+    if (!have_reference && r.reference) {
+      out.reference = *r.reference;
+      have_reference = true;
+    }
+  }
+  db::QueryFilter dynamics = filter;
+  dynamics.kind = db::CaseKind::forced_oscillation;
+  auto stmt = database.connection().prepare(
+      "SELECT name, value FROM dynamic_derivatives WHERE run_id = ?1 ORDER BY name");
+  for (const db::ResultRow& r : db::query_results(database, dynamics)) {
+    stmt.reset();
+    stmt.bind(1, r.run_id);
+    while (stmt.step()) {
+      const std::string name = stmt.column_text(0);
+      const std::string head = name.substr(0, name.find('+'));
+      const auto us = head.find('_');
+      const int c = us == std::string::npos ? -1 : coefficient_index(head.substr(0, us));
+      const std::string rate = us == std::string::npos ? "" : head.substr(us + 1);
+      AeroVariable v = AeroVariable::q_hat;
+      if (rate == "p" || rate == "p_hat") {
+        v = AeroVariable::p_hat;
+      } else if (rate == "r" || rate == "r_hat") {
+        v = AeroVariable::r_hat;
+      } else if (rate != "q" && rate != "q_hat") {
+        ++out.skipped_derivatives;
+        continue;
+      }
+      if (c < 0) {
+        ++out.skipped_derivatives;
+        continue;
+      }
+      DerivativePoint d;
+      d.input = input_of(r, file);
+      d.coefficient = c;
+      d.rate = v;
+      d.value = stmt.column_double(1);
+      out.data.derivatives.push_back(d);
+    }
+  }
+  if (out.data.points.empty()) {
+    throw InputError({file, std::nullopt, std::nullopt, ""},
+                     "the selection holds no current ok static results to fit");
+  }
+  out.description = fmt::format("aircraft {}, configuration {}, loadout {}, component {}",
+                                filter.aircraft.value_or("*"), filter.configuration.value_or("*"),
+                                filter.loadout.value_or("*"), filter.component);
+  return out;
+}
+
+void add_mirror_images(Dataset& data) {
+  const std::size_t n = data.points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    StaticPoint p = data.points[i];
+    if (p.input.beta_rad == 0.0 && p.input.controls.aileron_rad == 0.0 &&
+        p.input.controls.rudder_rad == 0.0) {
+      continue;
+    }
+    p.input.beta_rad = -p.input.beta_rad;
+    p.input.controls.aileron_rad = -p.input.controls.aileron_rad;
+    p.input.controls.rudder_rad = -p.input.controls.rudder_rad;
+    for (int c : {1, 3, 5})
+      p.value[static_cast<std::size_t>(c)] = -p.value[static_cast<std::size_t>(c)];
+    data.points.push_back(p);
+  }
+}
+
+}  // namespace vft::surrogate

@@ -1,0 +1,32 @@
+// Fitting data from the aero database: the current ok static results of the selected
+// configurations become StaticPoints (alpha, beta, Mach and the configuration's deflections as
+// inputs, body-axis CX..Cn of the selected component), the dynamic derivatives of current ok
+// forced-oscillation runs become DerivativePoints ("Cm_q+Cm_alphadot" -> dCm/dq_hat: the name's
+// part before '+' is <coefficient>_<p|q|r>).
+#pragma once
+
+#include <string>
+
+#include "db/database.hpp"
+#include "db/query.hpp"
+#include "surrogate/fit.hpp"
+
+namespace vft::surrogate {
+
+struct DatabaseData {
+  Dataset data;
+  ReferenceGeometry reference;          // of the first static point
+  std::size_t skipped_derivatives = 0;  // names that are not <C>_<p|q|r>...
+  std::string description;              // the selection, for the model file
+};
+
+// vft::InputError (file = the database) when nothing is selected or a deflection's surface is
+// not one vft knows (elevator, aileron, rudder, leading_edge_flap, trailing_edge_flap,
+// speedbrake).
+DatabaseData dataset_from_database(db::Database& database, db::QueryFilter filter);
+
+// The mirror image of every point with beta != 0 for a symmetric configuration (beta, p, r,
+// aileron, rudder change sign; so do CY, Cl, Cn).
+void add_mirror_images(Dataset& data);
+
+}  // namespace vft::surrogate
