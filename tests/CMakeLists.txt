@@ -209,7 +209,20 @@ vft_add_mpi_gtest(vft_sweeps_mpi_tests RANKS 1 2 SOURCES ${SWEEPS_MPI_TEST_SOURC
 
 # vft_unit_tests builds just what `ctest -L unit` runs (every suite labelled unit, and vft, which
 # the CLI suites call): the sanitizer stage builds this target, not the validation, verification,
-# integration, MPI and SLURM programs it never runs. Keep this block last, after every suite.
-get_property(_unit_targets GLOBAL PROPERTY VFT_UNIT_TEST_TARGETS)
-add_custom_target(vft_unit_tests)
-add_dependencies(vft_unit_tests ${_unit_targets} vft)
+# integration, MPI and SLURM programs it never runs. Deferred to the end of this file, so that it
+# sees every suite wherever in the file it is added.
+function(vft_add_unit_tests_target)
+  get_property(_unit_targets GLOBAL PROPERTY VFT_UNIT_TEST_TARGETS)
+  add_custom_target(vft_unit_tests)
+  add_dependencies(vft_unit_tests ${_unit_targets} vft)
+endfunction()
+cmake_language(DEFER CALL vft_add_unit_tests_target)
+# `vft surrogate ...` through the executable (tests/surrogate/cli, unit: a few seconds).
+file(GLOB SURROGATE_CLI_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/surrogate/cli/*.cpp)
+vft_add_gtest(vft_surrogate_cli_tests LABELS unit SOURCES ${SURROGATE_CLI_TEST_SOURCES}
+  LIBS vft_surrogate vft_flightsim)
+if(TARGET vft_surrogate_cli_tests)
+  add_dependencies(vft_surrogate_cli_tests vft)
+  target_compile_definitions(vft_surrogate_cli_tests PRIVATE VFT_EXECUTABLE="$<TARGET_FILE:vft>")
+endif()
