@@ -1,17 +1,23 @@
 // `vft mesh`: tetrahedral meshes with Gmsh (docs/geometry.md).
+//   vft mesh AIRCRAFT.toml --config two_tanks --deflection flaperon=10 --level coarse -o f.msh
 //   vft mesh --onera-m6 geom_oneram6.IGS --level coarse -o m6.msh
 //   vft mesh --cad body.step --marker-map 1=wing,2=wing,3=flap --level medium -o body.msh
 // Each writes OUT.msh (Gmsh v4.1), OUT.su2 next to it and OUT_surface.vtu (the body markers, for
-// ParaView), and prints the node and cell counts, each marker's area and the input hash.
+// ParaView), an aircraft also OUT_surface.png (scripts/mesh-picture with Debian's python3-
+// matplotlib, /usr/bin/python3), and
+// prints the node and cell counts, each marker's area and the input hash.
 // Exit status 0, or non-zero with one line naming the file and the problem.
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "core/aircraft_file.hpp"
+#include "solver/geometry/aircraft_mesh.hpp"
 #include "solver/geometry/cad_mesh.hpp"
 #include "solver/geometry/mesh_level.hpp"
 #include "solver/geometry/onera_m6.hpp"
@@ -24,6 +30,10 @@ namespace {
 namespace geo = solver::geometry;
 
 struct MeshOptions {
+  std::string aircraft;
+  std::string config = "clean";
+  std::vector<std::string> deflections;
+  bool picture = true;
   std::string onera_m6;
   std::string cad;
   std::vector<std::string> marker_map;
@@ -91,17 +101,52 @@ geo::CadMeshOptions cad_options(const MeshOptions& o, geo::MeshLevel level) {
   return c;
 }
 
+// "NAME=DEG" -> (name, degrees); std::invalid_argument naming the expected form.
+std::pair<std::string, double> parse_deflection(const std::string& text) {
+  const auto eq = text.find('=');
+  std::size_t used = 0;
+  double deg = 0;
+  if (eq != std::string::npos && eq > 0) {
+    try {
+      deg = std::stod(text.substr(eq + 1), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+  }
+  if (eq == std::string::npos || eq == 0 || used == 0 || eq + 1 + used != text.size()) {
+    throw std::invalid_argument(fmt::format(
+        "--deflection '{}': expected SURFACE=DEGREES, e.g. flaperon_left=10 or htail=-5", text));
+  }
+  return {text.substr(0, eq), deg};
+}
+
+geo::MeshResult mesh_aircraft(const MeshOptions& o, geo::MeshLevel level,
+                              const geo::MeshOutputOptions& output) {
+  const AircraftDefinition aircraft = read_aircraft_file(o.aircraft);
+  geo::AircraftMeshRequest request;
+  request.loadout = o.config;
+  request.level = level;
+  for (const auto& entry : o.deflections) {
+    const auto [surface, deg] = parse_deflection(entry);
+    if (!request.deflections_deg.emplace(surface, deg).second) {
+      throw std::invalid_argument(fmt::format("--deflection: '{}' is given twice", surface));
+    }
+  }
+  return geo::make_aircraft_mesh(aircraft, request, output);
+}
+
 void run_mesh(const MeshOptions& o) {
-  if (o.onera_m6.empty() == o.cad.empty()) {
-    throw std::invalid_argument("vft mesh: give exactly one of --onera-m6 IGES or --cad FILE");
+  if (int(!o.aircraft.empty()) + int(!o.onera_m6.empty()) + int(!o.cad.empty()) != 1) {
+    throw std::invalid_argument(
+        "vft mesh: give exactly one of AIRCRAFT.toml, --onera-m6 IGES or --cad FILE");
   }
   const geo::MeshLevel level = geo::parse_mesh_level(o.level);
-  const geo::CadMeshOptions options = cad_options(o, level);
   geo::MeshOutputOptions output;
   output.msh_path = o.output;
   output.verbose = o.verbose;
   output.threads = o.threads;
-  const geo::MeshResult r = geo::mesh_cad_file(options, output);
+  const geo::MeshResult r = o.aircraft.empty() ? geo::mesh_cad_file(cad_options(o, level), output)
+                                               : mesh_aircraft(o, level, output);
 
   std::vector<std::string> body;
   for (const auto& marker : r.mesh.markers) {
@@ -129,6 +174,19 @@ void run_mesh(const MeshOptions& o) {
   std::cout << r.quality.summary();
   std::cout << fmt::format("input hash {}\nwrote {}, {}, {}\n", r.input_hash, o.output,
                            su2.string(), surface.string());
+  if (!o.aircraft.empty() && o.picture) {
+    std::filesystem::path png = surface;
+    png.replace_extension(".png");
+    std::string names;
+    for (const auto& m : r.mesh.markers) names += (names.empty() ? "" : ",") + m.name;
+    const std::string command = fmt::format(
+        "/usr/bin/python3 '{}/scripts/mesh-picture' '{}' '{}' --names '{}' --title '{}'",
+        VFT_SOURCE_DIR, surface.string(), png.string(), names, r.mesh.source);
+    if (std::system(command.c_str()) != 0) {
+      throw std::runtime_error("vft mesh: the picture failed: " + command);
+    }
+    std::cout << fmt::format("wrote {}\n", png.string());
+  }
 }
 
 }  // namespace
@@ -136,7 +194,18 @@ void run_mesh(const MeshOptions& o) {
 void register_mesh_command(CLI::App& app) {
   auto opt = std::make_shared<MeshOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "mesh", "Tetrahedral mesh with Gmsh: the ONERA M6 validation wing or a STEP/IGES body");
+      "mesh",
+      "Tetrahedral mesh with Gmsh: a parametric aircraft, the ONERA M6 validation wing or a "
+      "STEP/IGES body");
+  cmd->add_option("aircraft", opt->aircraft,
+                  "Aircraft file with [geometry] tables (examples/aircraft/generic_fighter.toml)");
+  cmd->add_option("--config", opt->config, "Aircraft: the loadout to mesh")->capture_default_str();
+  cmd->add_option("--deflection", opt->deflections,
+                  "Aircraft: SURFACE=DEG static deflections, comma-separated (flaperon_left=10, "
+                  "htail=-5, rudder=5)")
+      ->delimiter(',');
+  cmd->add_flag("--picture,!--no-picture", opt->picture,
+                "Aircraft: a PNG picture of the surface (default; --no-picture: none)");
   cmd->add_option("--onera-m6", opt->onera_m6,
                   "The ONERA M6 IGES (data/meshes/onera_m6/geom_oneram6.IGS, copied from "
                   "../shared/validation/onera_m6)");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -28,6 +29,12 @@ struct StoreType {
   Eigen::Vector3d cg_offset_m = Eigen::Vector3d::Zero();
   // Inertia about the store's own cg; when absent, a solid cylinder of length x diameter along x.
   std::optional<InertiaComponents> inertia_kg_m2;
+  // Shape for meshing (ogive-cylinder-boattail body of revolution, solver/geometry/store_body):
+  // 0 = the default shape's value (nose 1.5 D, boattail 1 D to 0.6 D). The store's axis is
+  // parallel to body x through the cg; the cg is half a length behind the nose.
+  double nose_length_m = 0;
+  double boattail_length_m = 0;
+  double base_diameter_m = 0;
 
   // Mass properties of the store at `fuel_fraction` (0..1) mounted at `attachment_m`. A tank's
   // inertia is taken as the full store's scaled by mass (fuel filling the shape uniformly).
@@ -41,6 +48,16 @@ struct Station {
   std::vector<std::string> allowed_stores;               // empty: any store of the library
 };
 
+// Geometry of the pylon meshed while a store is mounted on a station: a box of this length (x)
+// and thickness (y), centred offset_x_m ahead of the attachment point, from the store's axis up
+// to `height_m` above the attachment point (into the wing or fuselage).
+struct StationPylon {
+  double offset_x_m = 0;
+  double length_m = 0;
+  double thickness_m = 0;
+  double height_m = 0;
+};
+
 struct StoreLoad {
   std::string station;
   std::string store;
@@ -52,6 +69,83 @@ struct Loadout {
   std::vector<StoreLoad> stores;  // at most one per station
 };
 
+// ---- parametric geometry (the [geometry] tables; meshed by solver/geometry) -----------------
+// Positions in body axes (x forward, y right, z down) from the datum, metres; angles degrees.
+
+struct AirfoilSpec {
+  std::string naca;                       // "0004", "2412" (4-digit) or "23012" (5-digit)
+  std::filesystem::path coordinate_file;  // or: "x z" lines, unit chord, TE upper -> LE -> TE lower
+};
+
+// A hinged part of a lifting surface: the part aft of (or, leading_edge, ahead of) the hinge
+// line between two span fractions. Its side faces are planes normal to the hinge line, so a
+// deflection about the hinge keeps them in the planes of the fixed surface's cut faces.
+struct ControlSurfaceSpec {
+  std::string name;           // marker base: "flaperon" -> flaperon_left / flaperon_right
+  bool leading_edge = false;  // true: the part ahead of the hinge line (a leading-edge flap)
+  double span_from = 0;       // fractions of the panel span, root 0 .. tip 1
+  double span_to = 1;
+  // Chord fractions of the hinge line at span_from and span_to (on the section's mean line).
+  std::optional<std::array<double, 2>> hinge_chord_fraction;
+  double deflection_deg = 0;  // static; + trailing edge down (LE flap: leading edge down;
+                              // rudder: trailing edge left)
+};
+
+struct LiftingSurfaceSpec {
+  std::string name;       // "wing", "htail", "vtail": markers <name>_left / _right, or <name>
+  bool vertical = false;  // one panel upward in the plane of symmetry
+  Eigen::Vector3d root_leading_edge_m = Eigen::Vector3d::Zero();
+  double root_chord_m = 0;
+  double tip_chord_m = 0;
+  double span_m = 0;  // of one panel, root section to tip section (before dihedral)
+  double sweep_le_deg = 0;
+  double dihedral_deg = 0;
+  double incidence_deg = 0;  // root section, nose up
+  double twist_deg = 0;      // tip relative to root, nose up (linear)
+  AirfoilSpec airfoil;
+  // All-moving surface: the whole panel turns about a spanwise hinge axis through this fraction
+  // of the root chord (normal to the plane of symmetry) by deflection_deg (+ trailing edge down).
+  bool all_moving = false;
+  std::optional<double> hinge_chord_fraction;
+  double deflection_deg = 0;
+  std::vector<ControlSurfaceSpec> control_surfaces;
+};
+
+// A fuselage cross-section: the superellipse |y/(w/2)|^n + |z/(h/2)|^n = 1 about (x, 0, z).
+struct FuselageStationSpec {
+  double x_m = 0;
+  double width_m = 0;
+  double height_m = 0;
+  double z_m = 0;
+  double exponent = 2;
+};
+
+struct FuselageSpec {
+  // A tangent-ogive nose of revolution ahead of the first station (which must be a circle); the
+  // stations follow nose to tail; the flat face at the last one is the nozzle exit ("nozzle").
+  double nose_length_m = 0;
+  std::vector<FuselageStationSpec> stations;
+};
+
+// A ventral or side inlet: a superellipse duct whose flat front face at x_face_m is the engine
+// face ("inlet"); it runs aft over length_m, its end shrunk and raised by its height into the
+// fuselage.
+struct InletSpec {
+  double x_face_m = 0;
+  double length_m = 0;
+  double width_m = 0;
+  double height_m = 0;
+  double z_m = 0;
+  double exponent = 2;
+};
+
+struct AircraftGeometry {
+  FuselageSpec fuselage;
+  std::vector<LiftingSurfaceSpec> surfaces;  // wing, htail, vtail as given
+  std::optional<InletSpec> inlet;
+  double farfield_radius_chords = 25;  // far-field sphere radius / reference chord (>= 20)
+};
+
 struct AircraftDefinition {
   std::string name;
   std::string description;
@@ -59,8 +153,10 @@ struct AircraftDefinition {
   ReferenceGeometry reference;
   MassProperties basic;  // the clean aircraft as flown: empty + pilot + internal fuel
   std::map<std::string, StoreType> store_library;
-  std::vector<Station> stations;  // in file order
+  std::vector<Station> stations;               // in file order
+  std::map<std::string, StationPylon> pylons;  // by station name; a station without: no pylon
   std::map<std::string, Loadout> loadouts;
+  std::optional<AircraftGeometry> geometry;  // the [geometry] tables, when the file has them
 
   const Station* find_station(const std::string& name) const;
   const StoreType* find_store(const std::string& name) const;

@@ -67,7 +67,24 @@ StoreType read_store(const std::string& name, const TomlTable& t) {
   s.diameter_m = t.number("diameter_m", NumberBounds::positive());
   s.cg_offset_m = vector3_or_zero(t, "cg_offset_m");
   if (auto inertia = t.optional_table("inertia_kg_m2")) s.inertia_kg_m2 = read_inertia(*inertia);
+  s.nose_length_m = t.number_or("nose_length_m", 0.0, NumberBounds::nonnegative());
+  s.boattail_length_m = t.number_or("boattail_length_m", 0.0, NumberBounds::nonnegative());
+  s.base_diameter_m = t.number_or("base_diameter_m", 0.0, NumberBounds::nonnegative());
+  if (s.base_diameter_m > s.diameter_m) {
+    throw t.error("base_diameter_m", "expected at most diameter_m");
+  }
   return s;
+}
+
+std::optional<StationPylon> read_pylon(const TomlTable& station) {
+  const auto p = station.optional_table("pylon");
+  if (!p) return std::nullopt;
+  StationPylon pylon;
+  pylon.offset_x_m = p->number_or("offset_x_m", 0.0);
+  pylon.length_m = p->number("length_m", NumberBounds::positive());
+  pylon.thickness_m = p->number("thickness_m", NumberBounds::positive());
+  pylon.height_m = p->number("height_m", NumberBounds::positive());
+  return pylon;
 }
 
 Station read_station(const TomlTable& t) {
@@ -77,6 +94,140 @@ Station read_station(const TomlTable& t) {
   s.pylon_mass_kg = t.number_or("pylon_mass_kg", 0.0, NumberBounds::nonnegative());
   if (t.contains("allowed_stores")) s.allowed_stores = t.string_array("allowed_stores");
   return s;
+}
+
+// ---- [geometry] ------------------------------------------------------------------------------
+
+AirfoilSpec read_airfoil(const TomlTable& t, const std::filesystem::path& file) {
+  AirfoilSpec a;
+  const auto naca = t.optional_string("airfoil");
+  const auto coordinates = t.optional_string("airfoil_file");
+  if (naca.has_value() == coordinates.has_value()) {
+    throw t.error(
+        "expected exactly one of airfoil (\"NACA xxxx\" or \"NACA xxxxx\") and airfoil_file");
+  }
+  if (naca) {
+    std::string digits = *naca;
+    if (digits.rfind("NACA ", 0) == 0) digits = digits.substr(5);
+    const bool all_digits =
+        !digits.empty() && digits.find_first_not_of("0123456789") == std::string::npos;
+    if (!all_digits || (digits.size() != 4 && digits.size() != 5)) {
+      throw t.error("airfoil", fmt::format("expected a NACA 4-digit or 5-digit section such as "
+                                           "\"NACA 0004\" or \"NACA 23012\", got \"{}\"",
+                                           *naca));
+    }
+    if (digits.size() == 5 &&
+        (digits[0] != '2' || digits[2] != '0' || digits[1] < '1' || digits[1] > '5')) {
+      throw t.error("airfoil", fmt::format("5-digit sections of the 2x0 mean lines (210 .. 250) "
+                                           "only, got \"{}\"",
+                                           *naca));
+    }
+    a.naca = digits;
+  } else {
+    a.coordinate_file = std::filesystem::path(*coordinates);
+    if (a.coordinate_file.is_relative()) a.coordinate_file = file.parent_path() / a.coordinate_file;
+  }
+  return a;
+}
+
+ControlSurfaceSpec read_control_surface(const std::string& name, const TomlTable& t) {
+  ControlSurfaceSpec c;
+  c.name = name;
+  c.leading_edge = t.choice_or("edge", {"leading", "trailing"}, "trailing") == "leading";
+  const auto span = t.number_array("span_fraction", 2, NumberBounds::closed(0.0, 1.0));
+  if (!(span[0] < span[1])) throw t.error("span_fraction", "expected [from, to] with from < to");
+  c.span_from = span[0];
+  c.span_to = span[1];
+  if (!t.contains("hinge_chord_fraction")) {
+    throw t.error(
+        fmt::format("control surface '{}' has no hinge line: give hinge_chord_fraction = "
+                    "[at span_fraction from, at span_fraction to]",
+                    name));
+  }
+  const auto hinge = t.number_array("hinge_chord_fraction", 2, NumberBounds{0.0, 1.0, true, true});
+  c.hinge_chord_fraction = std::array<double, 2>{hinge[0], hinge[1]};
+  c.deflection_deg = t.number_or("deflection_deg", 0.0, NumberBounds::closed(-45.0, 45.0));
+  return c;
+}
+
+LiftingSurfaceSpec read_lifting_surface(const std::string& name, const TomlTable& t,
+                                        const std::filesystem::path& file) {
+  LiftingSurfaceSpec s;
+  s.name = name;
+  s.vertical = name == "vtail";
+  s.root_leading_edge_m = vector3(t, "root_leading_edge_m");
+  s.root_chord_m = t.number("root_chord_m", NumberBounds::positive());
+  s.tip_chord_m = t.number("tip_chord_m", NumberBounds::positive());
+  s.span_m = t.number("span_m", NumberBounds::positive());
+  s.sweep_le_deg = t.number_or("sweep_le_deg", 0.0, NumberBounds::closed(-60.0, 75.0));
+  s.dihedral_deg = t.number_or("dihedral_deg", 0.0, NumberBounds::closed(-30.0, 30.0));
+  s.incidence_deg = t.number_or("incidence_deg", 0.0, NumberBounds::closed(-15.0, 15.0));
+  s.twist_deg = t.number_or("twist_deg", 0.0, NumberBounds::closed(-15.0, 15.0));
+  s.airfoil = read_airfoil(t, file);
+  s.all_moving = t.boolean_or("all_moving", false);
+  if (s.all_moving) {
+    if (!t.contains("hinge_chord_fraction")) {
+      throw t.error(
+          fmt::format("all-moving surface '{}' has no hinge line: give "
+                      "hinge_chord_fraction (of the root chord)",
+                      name));
+    }
+    s.hinge_chord_fraction = t.number("hinge_chord_fraction", NumberBounds::closed(0.0, 1.0));
+    s.deflection_deg = t.number_or("deflection_deg", 0.0, NumberBounds::closed(-45.0, 45.0));
+  }
+  if (auto controls = t.optional_table("control_surfaces")) {
+    for (const std::string& c : controls->keys()) {
+      s.control_surfaces.push_back(read_control_surface(c, controls->table(c)));
+    }
+  }
+  return s;
+}
+
+FuselageStationSpec read_fuselage_station(const TomlTable& t) {
+  FuselageStationSpec s;
+  s.x_m = t.number("x_m");
+  s.width_m = t.number("width_m", NumberBounds::positive());
+  s.height_m = t.number("height_m", NumberBounds::positive());
+  s.z_m = t.number_or("z_m", 0.0);
+  s.exponent = t.number_or("exponent", 2.0, NumberBounds::closed(1.5, 10.0));
+  return s;
+}
+
+AircraftGeometry read_geometry(const TomlTable& g, const std::filesystem::path& file) {
+  AircraftGeometry geo;
+  geo.farfield_radius_chords =
+      g.number_or("farfield_radius_chords", 25.0, NumberBounds{20.0, 1000.0, false, false});
+  const TomlTable f = g.table("fuselage");
+  geo.fuselage.nose_length_m = f.number("nose_length_m", NumberBounds::positive());
+  for (const TomlTable& st : f.table_array("stations")) {
+    geo.fuselage.stations.push_back(read_fuselage_station(st));
+    const auto& all = geo.fuselage.stations;
+    if (all.size() > 1 && !(all.back().x_m < all[all.size() - 2].x_m)) {
+      throw st.error("x_m", "expected the stations from nose to tail (x decreasing, body axes)");
+    }
+  }
+  if (geo.fuselage.stations.size() < 2) throw f.error("stations", "expected at least 2 stations");
+  const auto& first = geo.fuselage.stations.front();
+  if (first.width_m != first.height_m || first.exponent != 2.0) {
+    throw f.error("stations",
+                  "the first station carries the nose of revolution: expected a circle "
+                  "(width_m = height_m, exponent 2)");
+  }
+  if (auto in = g.optional_table("inlet")) {
+    InletSpec i;
+    i.x_face_m = in->number("x_face_m");
+    i.length_m = in->number("length_m", NumberBounds::positive());
+    i.width_m = in->number("width_m", NumberBounds::positive());
+    i.height_m = in->number("height_m", NumberBounds::positive());
+    i.z_m = in->number_or("z_m", 0.0);
+    i.exponent = in->number_or("exponent", 2.0, NumberBounds::closed(1.5, 10.0));
+    geo.inlet = i;
+  }
+  for (const char* name : {"wing", "htail", "vtail"}) {
+    if (auto s = g.optional_table(name))
+      geo.surfaces.push_back(read_lifting_surface(name, *s, file));
+  }
+  return geo;
 }
 
 Loadout read_loadout(const std::string& name, const TomlTable& t, const AircraftDefinition& ac) {
@@ -99,8 +250,9 @@ Loadout read_loadout(const std::string& name, const TomlTable& t, const Aircraft
 
 }  // namespace
 
-AircraftDefinition read_aircraft(const TomlTable& root) {
+AircraftDefinition read_aircraft(const TomlTable& root, const std::filesystem::path& source_file) {
   AircraftDefinition ac;
+  ac.source_file = source_file;
   const TomlTable info = root.table("aircraft");
   ac.name = info.string("name");
   ac.description = info.string_or("description", "");
@@ -123,6 +275,7 @@ AircraftDefinition read_aircraft(const TomlTable& root) {
                        fmt::format("store '{}' is not in the store library", store));
       }
     }
+    if (auto pylon = read_pylon(st)) ac.pylons.emplace(s.name, *pylon);
     ac.stations.push_back(std::move(s));
   }
   if (auto loadouts = root.optional_table("loadouts")) {
@@ -131,14 +284,14 @@ AircraftDefinition read_aircraft(const TomlTable& root) {
     }
   }
   if (!ac.loadouts.count("clean")) ac.loadouts.emplace("clean", Loadout{"clean", {}});
+  if (auto g = root.optional_table("geometry")) ac.geometry = read_geometry(*g, ac.source_file);
   return ac;
 }
 
 AircraftDefinition read_aircraft_file(const std::filesystem::path& path) {
   const TomlDocument doc = TomlDocument::parse_file(path);
-  AircraftDefinition ac = read_aircraft(doc.root());
+  AircraftDefinition ac = read_aircraft(doc.root(), path);
   doc.reject_unknown_keys();
-  ac.source_file = path;
   return ac;
 }
 

@@ -190,12 +190,12 @@ void write_gmsh_model_file(const std::filesystem::path& msh_path) {
 }
 
 void finish_generated_mesh(const std::string& source, const std::filesystem::path& msh_path,
-                           MeshResult& result) {
+                           MeshResult& result, const MeshQualityLimits& limits) {
   result.mesh = mesh_from_gmsh_model(source);
   const Mesh& mesh = result.mesh;
   check_mesh(mesh);  // what every reader guarantees, so a generated mesh is no exception
   result.quality = assess_mesh_quality(mesh);
-  require_usable(mesh, result.quality);
+  require_usable(mesh, result.quality, limits);
   if (!msh_path.empty()) {
     write_gmsh_model_file(msh_path);
     std::filesystem::path su2_path = msh_path;

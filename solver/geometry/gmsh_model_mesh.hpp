@@ -26,6 +26,6 @@ void write_gmsh_model_file(const std::filesystem::path& msh_path);
 // GeometryError otherwise); with `msh_path` set, then the .msh file and, from the Mesh, the .su2
 // file next to it (mesh/write_su2.hpp).
 void finish_generated_mesh(const std::string& source, const std::filesystem::path& msh_path,
-                           MeshResult& result);
+                           MeshResult& result, const MeshQualityLimits& limits = {});
 
 }  // namespace vft::solver::geometry

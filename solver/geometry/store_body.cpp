@@ -86,28 +86,9 @@ double store_wetted_area(const StoreShape& s) {
   return nose + cylinder + boattail + base;
 }
 
-MeshResult make_store_mesh(const StoreShape& s, MeshLevel level, const MeshOutputOptions& output) {
-  s.check();
-  MeshResult result;
-  InputHash hash;
-  hash.add("vft solver/geometry store_body v1");
-  hash.add("length_m", s.length_m);
-  hash.add("diameter_m", s.diameter_m);
-  hash.add("nose_length_m", s.nose_length_m);
-  hash.add("boattail_length_m", s.boattail_length_m);
-  hash.add("base_diameter_m", s.base_diameter_m);
-  hash.add(name(level));
-  const MeshSizing sizing = store_sizing(s, level);
-  sizing.add_to(hash);
-  hash.add("gmsh " GMSH_API_VERSION);
-  result.input_hash = hash.hex();
-  result.reference_length_m = s.length_m;
-
-  const auto start = std::chrono::steady_clock::now();
-  const GmshSession session("store", {output.verbose, output.threads});
+int add_store_solid(const StoreShape& s) {
   namespace occ = gmsh::model::occ;
   std::vector<int> body;
-  std::vector<int> curves;
   gmsh_step("building the store body", [&] {
     const double r = 0.5 * s.diameter_m;
     const double rb = 0.5 * s.base_diameter_m;
@@ -140,6 +121,31 @@ MeshResult make_store_mesh(const StoreShape& s, MeshLevel level, const MeshOutpu
     occ::synchronize();
     if (body.size() != 1) throw GeometryError("the revolved store is not one solid");
   });
+  return body.front();
+}
+
+MeshResult make_store_mesh(const StoreShape& s, MeshLevel level, const MeshOutputOptions& output) {
+  s.check();
+  MeshResult result;
+  InputHash hash;
+  hash.add("vft solver/geometry store_body v1");
+  hash.add("length_m", s.length_m);
+  hash.add("diameter_m", s.diameter_m);
+  hash.add("nose_length_m", s.nose_length_m);
+  hash.add("boattail_length_m", s.boattail_length_m);
+  hash.add("base_diameter_m", s.base_diameter_m);
+  hash.add(name(level));
+  const MeshSizing sizing = store_sizing(s, level);
+  sizing.add_to(hash);
+  hash.add("gmsh " GMSH_API_VERSION);
+  result.input_hash = hash.hex();
+  result.reference_length_m = s.length_m;
+
+  const auto start = std::chrono::steady_clock::now();
+  const GmshSession session("store", {output.verbose, output.threads});
+  namespace occ = gmsh::model::occ;
+  std::vector<int> body{add_store_solid(s)};
+  std::vector<int> curves;
   FarField far_field;
   far_field.half = false;
   far_field.radius_m = 20 * s.length_m;

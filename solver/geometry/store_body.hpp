@@ -28,6 +28,10 @@ struct StoreShape {
 // Exact area of the nose, cylinder, boattail and base.
 [[nodiscard]] double store_wetted_area(const StoreShape& shape);
 
+// Internal to solver/geometry (inside a GmshSession): the store solid in the current OpenCASCADE
+// model, nose tip at the origin, axis along +x, synchronized; returns its volume tag.
+[[nodiscard]] int add_store_solid(const StoreShape& shape);
+
 // A store alone in a far-field sphere of 20 store lengths: markers "store" and "farfield". The
 // nose tip is at the origin and the body extends to x = length (x aft). Throws
 // std::invalid_argument for an inconsistent shape, GeometryError when Gmsh fails.

@@ -1,0 +1,133 @@
+// The example fighter (examples/aircraft/generic_fighter.toml) meshed at the coarse level, clean
+// and with stores at their stations: every component marker present, the node count of the
+// level, positive cells, a closed boundary, closed dual cells (what the solver needs), the same
+// mesh from the same inputs. Label verification: each mesh takes 10-60 s.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <string>
+
+#include "core/aircraft_file.hpp"
+#include "solver/dual/build_dual_mesh.hpp"
+#include "solver/dual/closure.hpp"
+#include "solver/geometry/aircraft_mesh.hpp"
+#include "solver/geometry/surface_measures.hpp"
+#include "solver/mesh/cell_geometry.hpp"
+#include "tests/support/tolerance.hpp"
+
+namespace vft::solver::geometry {
+namespace {
+
+const std::string kFighter =
+    std::string(VFT_SOURCE_DIR) + "/examples/aircraft/generic_fighter.toml";
+
+// What the run measured, for docs/geometry.md.
+void report(const MeshResult& r) {
+  std::cout << fmt::format(
+                   "{}: {} nodes, {} tetrahedra, {:.1f} s geometry, {:.1f} s mesh, hash {}\n",
+                   r.mesh.source, r.mesh.node_count(), r.mesh.cell_count(), r.geometry_seconds,
+                   r.meshing_seconds, r.input_hash)
+            << r.quality.summary();
+  for (const auto& m : r.mesh.markers) {
+    std::cout << fmt::format("  {:<15} {:>7} faces {:10.4f} m^2 (exact {:10.4f})\n", m.name,
+                             m.face_count(), marker_area(r.mesh, m.name),
+                             r.exact_area_m2.count(m.name) ? r.exact_area_m2.at(m.name) : 0.0);
+  }
+}
+
+void expect_solver_ready(const MeshResult& r) {
+  report(r);
+  const Mesh& mesh = r.mesh;
+  double cells = 0;
+  std::size_t non_positive = 0;
+  for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
+    const double v = cell_volume(mesh, c);
+    if (!(v > 0)) ++non_positive;
+    cells += v;
+  }
+  EXPECT_EQ(non_positive, 0u);
+  // The outward-oriented boundary encloses exactly the cells (round-off of ~1e6 cells).
+  EXPECT_CLOSE(boundary_enclosed_volume(mesh), cells, (testing::Tolerance{1e-9, 0}));
+  const DualMesh dual = build_dual_mesh(mesh);
+  EXPECT_NO_THROW(require_closed(dual, mesh.source));
+  EXPECT_EQ(r.quality.inverted, 0u);
+}
+
+void expect_markers(const MeshResult& r, const std::vector<std::string>& names) {
+  for (const auto& n : names) {
+    const BoundaryMarker* m = r.mesh.find_marker(n);
+    ASSERT_NE(m, nullptr) << n;
+    EXPECT_GT(m->face_count(), 0u) << n;
+    // Meshed against exact area: within 2 % for every component (the far field's chords
+    // sit inside the sphere by ~0.5 %; the thin edges of the surfaces lose at most ~1 %), except
+    // the 0.127 m missiles: the coarse surface size (0.26 m) is two of their diameters, and
+    // their triangulated cylinders measured 10.4 % under the exact area.
+    const bool missile = n == "store_1" || n == "store_9";
+    EXPECT_CLOSE(marker_area(r.mesh, n), r.exact_area_m2.at(n),
+                 (testing::Tolerance{missile ? 0.12 : 0.02, 0}))
+        << n;
+  }
+}
+
+const std::vector<std::string> kClean{"fuselage",   "inlet",         "nozzle",         "wing_left",
+                                      "wing_right", "htail_left",    "htail_right",    "vtail",
+                                      "rudder",     "flaperon_left", "flaperon_right", "lef_left",
+                                      "lef_right",  "farfield"};
+
+TEST(FighterMesh, CoarseCleanIsTaggedSolverReadyAndReproducible) {
+  const AircraftDefinition a = read_aircraft_file(kFighter);
+  AircraftMeshRequest request;
+  const MeshResult r = make_aircraft_mesh(a, request);
+  expect_markers(r, kClean);
+  EXPECT_EQ(r.mesh.markers.size(), kClean.size());
+  // The coarse level's 20-40 k nodes (issue 6).
+  EXPECT_GE(r.mesh.node_count(), 20000u);
+  EXPECT_LE(r.mesh.node_count(), 40000u);
+  expect_solver_ready(r);
+  EXPECT_GE(r.farfield_radius_m, 20 * a.reference.chord_m);
+  const MeshResult again = make_aircraft_mesh(a, request);
+  EXPECT_EQ(again.input_hash, r.input_hash);
+  ASSERT_EQ(again.mesh.node_count(), r.mesh.node_count());
+  EXPECT_EQ(again.mesh.nodes, r.mesh.nodes);
+  EXPECT_EQ(again.mesh.cell_nodes, r.mesh.cell_nodes);
+}
+
+TEST(FighterMesh, CoarseFerryLoadoutHasEveryStoreAndPylonAtItsStation) {
+  const AircraftDefinition a = read_aircraft_file(kFighter);
+  AircraftMeshRequest request;
+  request.loadout = "ferry";  // tip missiles 1, 9; wing tanks 4, 6; centreline tank 5
+  const MeshResult r = make_aircraft_mesh(a, request);
+  std::vector<std::string> names = kClean;
+  for (const char* s :
+       {"store_1", "store_4", "store_5", "store_6", "store_9", "pylon_4", "pylon_5", "pylon_6"}) {
+    names.emplace_back(s);
+  }
+  expect_markers(r, names);
+  EXPECT_EQ(r.mesh.markers.size(), names.size());
+  expect_solver_ready(r);
+}
+
+TEST(FighterMesh, DeflectedSurfacesAreRemeshedAboutTheirHinges) {
+  const AircraftDefinition a = read_aircraft_file(kFighter);
+  AircraftMeshRequest request;
+  request.deflections_deg = {
+      {"flaperon_left", 15}, {"flaperon_right", -15}, {"htail", -10}, {"rudder", 10}, {"lef", 20}};
+  const MeshResult r = make_aircraft_mesh(a, request);
+  expect_markers(r, kClean);
+  expect_solver_ready(r);
+  // A deflected trailing-edge flap down: the left flaperon's lowest point is below the right's
+  // (mesh z up), by about chord * sin(15 deg) on each side.
+  auto lowest = [&](const std::string& marker) {
+    const BoundaryMarker* m = r.mesh.find_marker(marker);
+    double z = 1e9;
+    for (std::size_t f = 0; f < m->face_count(); ++f) {
+      for (const NodeIndex n : m->face(f)) z = std::min(z, r.mesh.nodes[std::size_t(n)][2]);
+    }
+    return z;
+  };
+  EXPECT_LT(lowest("flaperon_left"), lowest("flaperon_right") - 0.2);
+}
+
+}  // namespace
+}  // namespace vft::solver::geometry
