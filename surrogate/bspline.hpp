@@ -10,10 +10,12 @@
 namespace vft::surrogate {
 
 // The four nonzero basis functions at a point and their first derivatives.
+// Left uninitialized on construction (evaluate() sets every member): the model's evaluation keeps
+// one per axis on the stack and zero-filling them cost more than the arithmetic.
 struct BasisAt {
-  int first = 0;  // index of the first nonzero basis function
-  std::array<double, 4> value{};
-  std::array<double, 4> derivative{};  // d/dx
+  int first;  // index of the first nonzero basis function
+  std::array<double, 4> value;
+  std::array<double, 4> derivative;  // d/dx
 };
 
 class CubicBsplineBasis {

@@ -174,9 +174,11 @@ ceres::LinearSolverType pick_linear_solver(ceres::Solver::Options& o, int parame
     }
   }
   o.preconditioner_type = ceres::JACOBI;
-  o.max_linear_solver_iterations = 2000;
+  o.max_linear_solver_iterations = 500;
   o.min_linear_solver_iterations = 1;
-  o.eta = 1e-10;  // CG forcing tolerance: the linear step to round-off, as a direct solve
+  // CG forcing tolerance: an inexact step; the outer (LM) iterations converge the robust
+  // problem to the solver tolerances anyway.
+  o.eta = 1e-6;
   return ceres::CGNR;
 }
 
