@@ -44,9 +44,12 @@ std::complex<double> theodorsen_lift(double k, double a) {
 // Disabled: measured (RelWithDebInfo, 1 rank, loaded machine, 198 s; 24 steps per period, 2.5
 // inner orders, 3 cycles, periodic at a loop change of 2.3e-3): |CL|/alpha 5.551 against
 // Theodorsen/beta 5.435 (+2.1 %, within the 5 % bound) but phase -6.57 deg against -2.64 deg
-// (3.9 deg, outside the 3 deg bound). Not yet run: 32 steps per period and 3 inner orders (BDF2's
-// phase error at 24 steps is about a degree; the shallow inner convergence lags too). Enabled
-// again when it passes within the CI time.
+// (3.9 deg, outside the 3 deg bound). Ruled out since (docs/validation.md): the far field (an
+// O-grid with it at 100 chords gives -6.59 deg), the inner convergence (50 iterations, 3.6 to 4
+// orders, per step: -6.18 deg, 0.4 deg of the error, at 1,166 s) and the phase reference (the fit
+// against alpha = A sin(omega t), C(k) at k = omega c / (2V), quarter-chord pivot, added mass
+// included); BDF2 at 24 steps is worth about 0.1 deg. Open: whether Theodorsen / beta is the
+// right reference for a 12 % thick airfoil at M 0.2. Enabled when it passes within the CI time.
 TEST(PitchingNaca0012, DISABLED_TheodorsenLiftAmplitudeAndPhase) {
   const auto c = pitching_case("pitching-theodorsen");
   const auto r = run_forced_oscillation(c, MPI_COMM_WORLD, &std::cout);
