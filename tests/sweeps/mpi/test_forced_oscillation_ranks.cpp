@@ -1,12 +1,14 @@
 // Verification: a moving-mesh (pitching) dual-time run does not depend on the number of ranks.
-// Eight BDF steps of a NACA 0012 pitching at M 0.5 run distributed over MPI_COMM_WORLD and, on
-// each rank, alone on MPI_COMM_SELF; the CL and Cm histories agree.
+// Eight BDF steps of a NACA 0012 pitching at M 0.5 on a small O-grid (32 x 8 quadrilaterals,
+// written by the test) run distributed over MPI_COMM_WORLD and, on each rank, alone on
+// MPI_COMM_SELF; the CL and Cm histories agree.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "solver/case/case_file.hpp"
 #include "sweeps/forced_oscillation.hpp"
@@ -14,11 +16,59 @@
 namespace vft::sweeps {
 namespace {
 
+// An O-grid of the NACA 0012 (the generator of examples/solver/naca0012_pitching_mesh.py at a
+// small size): n points around (cosine-clustered in x), `layers` geometric layers out to a
+// circle `radius` chords from mid-chord; counter-clockwise quadrilaterals.
+void write_ogrid(const std::filesystem::path& path, int n, int layers, double radius, double d1) {
+  const auto thickness = [](double x) {
+    return 0.6 * (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
+                  0.1036 * x * x * x * x);
+  };
+  double lo = 1.0 + 1e-9, hi = 2.0;  // growth g with d1 (g^layers - 1) / (g - 1) = radius
+  for (int k = 0; k < 200; ++k) {
+    const double g = 0.5 * (lo + hi);
+    if ((std::pow(g, layers) - 1.0) / (g - 1.0) < radius / d1) {
+      lo = g;
+    } else {
+      hi = g;
+    }
+  }
+  const double g = 0.5 * (lo + hi);
+  const auto id = [n](int i, int j) { return j * n + (i % n); };
+  std::ofstream out(path);
+  out.precision(17);
+  out << "NDIME= 2\nNELEM= " << n * layers << "\n";
+  for (int j = 0; j < layers; ++j) {
+    for (int i = 0; i < n; ++i) {
+      out << "9 " << id(i, j + 1) << " " << id(i + 1, j + 1) << " " << id(i + 1, j) << " "
+          << id(i, j) << " " << j * n + i << "\n";
+    }
+  }
+  out << "NPOIN= " << n * (layers + 1) << "\n";
+  for (int j = 0; j <= layers; ++j) {
+    const double s = j == layers ? 1.0 : d1 * (std::pow(g, j) - 1.0) / (g - 1.0) / radius;
+    for (int i = 0; i < n; ++i) {
+      const double th = 2.0 * std::numbers::pi * i / n;
+      const double x = 0.5 * (1.0 + std::cos(th));
+      const double y = (i == 0 || 2 * i == n) ? 0.0 : std::copysign(thickness(x), std::sin(th));
+      out << x + s * (0.5 + radius * std::cos(th) - x) << " " << y + s * (radius * std::sin(th) - y)
+          << " " << id(i, j) << "\n";
+    }
+  }
+  out << "NMARK= 2\n";
+  for (const auto& [tag, j] : {std::pair{"airfoil", 0}, std::pair{"farfield", layers}}) {
+    out << "MARKER_TAG= " << tag << "\nMARKER_ELEMS= " << n << "\n";
+    for (int i = 0; i < n; ++i) out << "3 " << id(i, j) << " " << id(i + 1, j) << "\n";
+  }
+}
+
 std::filesystem::path write_case(const std::filesystem::path& dir, const std::string& name) {
   std::filesystem::create_directories(dir);
   const auto path = dir / (name + ".toml");
+  const auto mesh = dir / (name + ".su2");
+  write_ogrid(mesh, 32, 8, 8.0, 0.03);
   std::ofstream out(path);
-  out << "[mesh]\nfile = \"" << VFT_SOURCE_DIR << "/data/meshes/naca0012/mesh_NACA0012_inv.su2\"\n"
+  out << "[mesh]\nfile = \"" << mesh.string() << "\"\n"
       << "axes = \"x_aft_y_up\"\n"
       << "[flow]\nmach = 0.5\nalpha_deg = 1.0\n"
       << "[reference]\nmoment_reference_m = [0.25, 0.0, 0.0]\n"
@@ -33,9 +83,12 @@ std::filesystem::path write_case(const std::filesystem::path& dir, const std::st
   return path;
 }
 
-// Disabled: not yet run to completion (at 2 ranks on the machine shared with three builds it
-// passed 400 s without finishing: two steady starts of 400 iterations and 2 x 8 steps of up to
-// 60 inner iterations). Cheaper settings (fewer steady iterations, a warm start) are next.
+// The SU2 regression mesh (5,233 nodes) took over 400 s at 2 ranks on the shared machine; this
+// grid (288 nodes) keeps the same steady start (8 orders) and inner tolerance (7 orders) and runs
+// in 5 s (np1) and 9 s (np2). Disabled: at np2 the histories differ by up to 5e-6 in CL and 1.4e-6
+// in Cm (of a CL range of 0.3), above the 1e-6 bound; not yet known whether the inner iterations
+// stop at their 60-iteration limit short of 7 orders (then the block-Jacobi iteration path shows)
+// or the moving-mesh run depends on the partition.
 TEST(ForcedOscillationRanks, DISABLED_MovingMeshHistoriesAgree) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
