@@ -19,6 +19,7 @@
 #include "core/aircraft_file.hpp"
 #include "solver/geometry/aircraft_mesh.hpp"
 #include "solver/geometry/cad_mesh.hpp"
+#include "solver/geometry/geometry_error.hpp"
 #include "solver/geometry/mesh_level.hpp"
 #include "solver/geometry/onera_m6.hpp"
 #include "solver/geometry/surface_measures.hpp"
@@ -132,7 +133,12 @@ geo::MeshResult mesh_aircraft(const MeshOptions& o, geo::MeshLevel level,
       throw std::invalid_argument(fmt::format("--deflection: '{}' is given twice", surface));
     }
   }
-  return geo::make_aircraft_mesh(aircraft, request, output);
+  try {
+    return geo::make_aircraft_mesh(aircraft, request, output);
+  } catch (const geo::GeometryError& e) {
+    // A refused configuration or an unusable mesh is the user's to fix: "vft: error", status 2.
+    throw std::invalid_argument(e.what());
+  }
 }
 
 void run_mesh(const MeshOptions& o) {
