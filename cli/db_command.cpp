@@ -92,6 +92,34 @@ std::string csv_cell(const std::string& s) {
 
 std::string g17(double v) { return fmt::format("{:.17g}", v); }
 
+// A header and rows of cells as CSV (quoted where needed) or as an aligned table with a count.
+void print_cells(const std::vector<std::string>& header,
+                 const std::vector<std::vector<std::string>>& cells, const std::string& format) {
+  if (format == "csv") {
+    for (std::size_t i = 0; i < header.size(); ++i) std::cout << (i ? "," : "") << header[i];
+    std::cout << '\n';
+    for (const auto& row : cells) {
+      for (std::size_t i = 0; i < row.size(); ++i) std::cout << (i ? "," : "") << csv_cell(row[i]);
+      std::cout << '\n';
+    }
+    return;
+  }
+  std::vector<std::size_t> width(header.size());
+  for (std::size_t i = 0; i < header.size(); ++i) width[i] = header[i].size();
+  for (const auto& row : cells) {
+    for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
+  }
+  const auto print_row = [&](const std::vector<std::string>& row) {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      std::cout << (i ? "  " : "") << fmt::format("{:<{}}", row[i], width[i]);
+    }
+    std::cout << '\n';
+  };
+  print_row(header);
+  for (const auto& row : cells) print_row(row);
+  std::cout << fmt::format("({} rows)\n", cells.size());
+}
+
 void print_results(const std::vector<ResultRow>& rows, const std::string& format) {
   const std::vector<std::string> coefs = coefficient_names();
   if (format == "json") {
@@ -147,29 +175,57 @@ void print_results(const std::vector<ResultRow>& rows, const std::string& format
     }
     cells.push_back(std::move(row));
   }
-  if (format == "csv") {
-    for (std::size_t i = 0; i < header.size(); ++i) std::cout << (i ? "," : "") << header[i];
-    std::cout << '\n';
-    for (const auto& row : cells) {
-      for (std::size_t i = 0; i < row.size(); ++i) std::cout << (i ? "," : "") << csv_cell(row[i]);
-      std::cout << '\n';
+  print_cells(header, cells, format);
+}
+
+// One dynamic derivative a line: the case, the derivative's name and value (per radian), and the
+// reduced frequency and amplitude it was measured at.
+void print_derivatives(const std::vector<DerivativeRow>& rows, const std::string& format) {
+  if (format == "json") {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& d : rows) {
+      const ResultRow& r = d.result;
+      nlohmann::json j = {{"case_key", r.case_key},
+                          {"aircraft", r.aircraft},
+                          {"configuration", r.configuration},
+                          {"loadout", r.loadout},
+                          {"kind", std::string(to_string(r.kind))},
+                          {"mach", r.mach},
+                          {"alpha_deg", r.alpha_deg},
+                          {"beta_deg", r.beta_deg},
+                          {"run_id", r.run_id},
+                          {"name", d.derivative.name},
+                          {"value_per_rad", d.derivative.value}};
+      if (d.derivative.reduced_frequency) {
+        j["reduced_frequency"] = *d.derivative.reduced_frequency;
+      }
+      if (d.derivative.amplitude_deg) j["amplitude_deg"] = *d.derivative.amplitude_deg;
+      out.push_back(j);
     }
+    std::cout << out.dump(1) << '\n';
     return;
   }
-  std::vector<std::size_t> width(header.size());
-  for (std::size_t i = 0; i < header.size(); ++i) width[i] = header[i].size();
-  for (const auto& row : cells) {
-    for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
-  }
-  const auto print_row = [&](const std::vector<std::string>& row) {
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      std::cout << (i ? "  " : "") << fmt::format("{:<{}}", row[i], width[i]);
-    }
-    std::cout << '\n';
+  const bool table = format == "table";
+  const auto number = [&](double v, const char* table_format) {
+    return table ? fmt::format(fmt::runtime(table_format), v) : g17(v);
   };
-  print_row(header);
-  for (const auto& row : cells) print_row(row);
-  std::cout << fmt::format("({} rows)\n", rows.size());
+  const auto optional = [&](const std::optional<double>& v) {
+    return v ? number(*v, "{:.4g}") : std::string();
+  };
+  const std::vector<std::string> header = {
+      "case_key", "configuration", "kind",          "mach",  "alpha_deg",    "beta_deg",
+      "run_id",   "derivative",    "value_per_rad", "k_red", "amplitude_deg"};
+  std::vector<std::vector<std::string>> cells;
+  for (const auto& d : rows) {
+    const ResultRow& r = d.result;
+    cells.push_back({table ? r.case_key.substr(0, 12) : r.case_key, r.configuration,
+                     std::string(to_string(r.kind)), number(r.mach, "{:.4g}"),
+                     number(r.alpha_deg, "{:.4g}"), number(r.beta_deg, "{:.4g}"),
+                     std::to_string(r.run_id), d.derivative.name,
+                     number(d.derivative.value, "{:.6g}"), optional(d.derivative.reduced_frequency),
+                     optional(d.derivative.amplitude_deg)});
+  }
+  print_cells(header, cells, format);
 }
 
 void print_reference(const std::vector<ReferenceRow>& rows, const std::string& format) {
@@ -259,6 +315,7 @@ void register_db_commands(CLI::App& app) {
       FilterOptions filter;
       std::string format = "table";
       bool reference = false;
+      bool derivatives = false;
     };
     auto o = std::make_shared<Opt>();
     CLI::App* cmd = db->add_subcommand("query", "results (or reference data) matching filters");
@@ -267,12 +324,17 @@ void register_db_commands(CLI::App& app) {
     cmd->add_option("--format", o->format, "table (default), csv or json");
     cmd->add_flag("--reference", o->reference,
                   "the imported reference data instead of the CFD results");
+    cmd->add_flag("--derivatives", o->derivatives,
+                  "the dynamic derivatives (forced oscillations) of the matching runs")
+        ->excludes("--reference");
     cmd->callback([o] {
       check_format(o->format);
       const QueryFilter f = to_filter(o->filter);
       Database d(o->db, false);
       if (o->reference) {
         print_reference(query_reference(d, f), o->format);
+      } else if (o->derivatives) {
+        print_derivatives(query_derivatives(d, f), o->format);
       } else {
         print_results(query_results(d, f), o->format);
       }

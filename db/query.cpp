@@ -135,4 +135,21 @@ std::vector<ResultRow> query_results(Database& db, const QueryFilter& f) {
   return rows;
 }
 
+std::vector<DerivativeRow> query_derivatives(Database& db, const QueryFilter& filter) {
+  Statement s = db.connection().prepare(
+      "SELECT name, value, reduced_frequency, amplitude_deg FROM dynamic_derivatives "
+      "WHERE run_id = ? ORDER BY name");
+  std::vector<DerivativeRow> rows;
+  for (const ResultRow& r : query_results(db, filter)) {
+    s.bind(1, r.run_id);
+    while (s.step()) {
+      rows.push_back({r,
+                      {s.column_text(0), s.column_double(1), s.column_optional_double(2),
+                       s.column_optional_double(3)}});
+    }
+    s.reset();
+  }
+  return rows;
+}
+
 }  // namespace vft::db

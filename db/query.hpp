@@ -53,6 +53,14 @@ struct ResultRow {
 // Ordered by aircraft, configuration, loadout, Mach, beta, alpha, run id.
 std::vector<ResultRow> query_results(Database& db, const QueryFilter& filter);
 
+// The dynamic derivatives of the runs query_results finds (one row per derivative, by name within
+// a run), in the same order.
+struct DerivativeRow {
+  ResultRow result;
+  DynamicDerivative derivative;
+};
+std::vector<DerivativeRow> query_derivatives(Database& db, const QueryFilter& filter);
+
 // The coefficient names a ResultRow and reference data know: CX CY CZ Cl Cm Cn CL CD CY_wind.
 const std::vector<std::string>& coefficient_names();
 double coefficient(const Coefficients& c, const std::string& name);  // invalid_argument if unknown

@@ -73,9 +73,14 @@ residual_drop_orders = 3.0
   // In the database: the derivatives and the pointers, and the integrity check passes.
   const fs::path db_file = dir.path() / "out" / "pitch.db";
   const CapturedRun query = vft({"db", "query", "--db", db_file.string(), "--kind",
-                                 "forced_oscillation", "--format", "json"});
+                                 "forced_oscillation", "--derivatives", "--format", "csv"});
   ASSERT_TRUE(query.status.ok()) << query.output;
-  EXPECT_NE(query.output.find(c.id), std::string::npos) << query.output;
+  for (const char* name : {"CL_alpha", "Cm_alpha", "CL_q+CL_alphadot", "Cm_q+Cm_alphadot"}) {
+    EXPECT_NE(query.output.find(c.id + ",clean,forced_oscillation,0.5,2,0,1," + name + ","),
+              std::string::npos)
+        << name << "\n"
+        << query.output;
+  }
   const CapturedRun check = vft({"db", "check", "--db", db_file.string()});
   EXPECT_TRUE(check.status.ok()) << check.output;
   EXPECT_NE(check.output.find("2 HDF5 pointers"), std::string::npos) << check.output;

@@ -117,5 +117,39 @@ TEST_F(Query, SqlInjectionLookingValuesAreJustData) {
   EXPECT_EQ(query_results(db_, QueryFilter{}).size(), 170u);
 }
 
+// Dynamic derivatives come back per run, by name, with the frequency and amplitude they were
+// measured at; the same filters select them (here: kind and Mach).
+TEST(QueryDerivatives, ReturnsEachRunsDerivativesUnderTheFilters) {
+  ScratchFolder dir("query-derivatives");
+  Database db(dir.path() / "aero.db");
+  std::vector<LoadedShard> shards;
+  for (const double mach : {0.4, 0.6}) {
+    ShardSpec spec;
+    spec.kind = CaseKind::forced_oscillation;
+    spec.mach = mach;
+    ResultShard s = make_shard(spec);
+    s.derivatives = {{"Cm_q+Cm_alphadot", -4.0 - mach, 0.1, 1.0},
+                     {"Cm_alpha", -0.5 - mach, 0.1, 1.0}};
+    shards.push_back({dir.path() / "f.shard.json", s});
+  }
+  ShardSpec plain;  // a static case: results, no derivatives
+  shards.push_back({dir.path() / "s.shard.json", make_shard(plain)});
+  ingest_batch(db, shards);
+
+  QueryFilter f;
+  f.kind = CaseKind::forced_oscillation;
+  f.mach = Range::exactly(0.6);
+  const auto rows = query_derivatives(db, f);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].derivative.name, "Cm_alpha");  // by name within the run
+  EXPECT_DOUBLE_EQ(rows[0].derivative.value, -1.1);
+  EXPECT_EQ(rows[1].derivative.name, "Cm_q+Cm_alphadot");
+  EXPECT_DOUBLE_EQ(rows[1].derivative.value, -4.6);
+  EXPECT_DOUBLE_EQ(rows[1].derivative.reduced_frequency.value_or(0), 0.1);
+  EXPECT_DOUBLE_EQ(rows[1].derivative.amplitude_deg.value_or(0), 1.0);
+  EXPECT_DOUBLE_EQ(rows[1].result.mach, 0.6);
+  EXPECT_EQ(query_derivatives(db, QueryFilter{}).size(), 4u);  // the static case has none
+}
+
 }  // namespace
 }  // namespace vft::db
