@@ -80,6 +80,9 @@ CheckReport check_database(Database& db, const std::optional<fs::path>& data_fol
     } else {
       for (const auto& e : fs::recursive_directory_iterator(*data_folder)) {
         if (!e.is_regular_file() || e.path().extension() != ".h5") continue;
+        // The solver's restart state (solver/output/checkpoint.hpp) is not database data: a
+        // campaign keeps one per case in its work directory to warm-start neighbours.
+        if (e.path().filename() == "checkpoint.h5") continue;
         ++rep.hdf5_files_scanned;
         const fs::path p = fs::absolute(e.path()).lexically_normal();
         if (referenced.count(p) == 0) {

@@ -19,7 +19,8 @@ struct CheckReport {
 // Checks: SQLite's integrity_check and foreign_key_check; exactly one current run per case that
 // has runs and none for a case without; an ok run has a "total" result, a failed run has none;
 // every HDF5 pointer names an existing dataset; and, when `data_folder` is given, every *.h5 file
-// under it is pointed to by some run (else it is an orphan).
+// under it is pointed to by some run (else it is an orphan); solver checkpoints (checkpoint.h5,
+// restart state, not data) are not searched.
 CheckReport check_database(Database& db, const std::optional<std::filesystem::path>& data_folder);
 
 }  // namespace vft::db

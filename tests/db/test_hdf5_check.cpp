@@ -60,6 +60,9 @@ TEST(Check, ASoundDatabasePassesAndEachDefectIsReported) {
   EXPECT_EQ(r.results, 15u);
   EXPECT_EQ(r.hdf5_pointers, 3u);
 
+  // A solver checkpoint beside the data is restart state, not an orphan.
+  std::filesystem::create_directories(dir / "case" / "output");
+  write_hdf5_file(dir / "case" / "output" / "checkpoint.h5", histories());
   r = check_database(db, dir.path());
   ASSERT_EQ(r.problems.size(), 1u);
   EXPECT_NE(r.problems[0].find("orphan HDF5 file"), std::string::npos);
