@@ -40,10 +40,11 @@ test-main: build slurm-local
 slurm-local:
 	@bash scripts/slurm-local
 
-# The sanitizer stage builds only what `ctest -L unit` runs (target vft_unit_tests), at -O1 with
-# line tables: AddressSanitizer's recommended level, about twice as fast as -O0 when the tests
-# run, and the stacks in its reports still name file and line. Asserts stay on (no NDEBUG).
-SANITIZE_CXX_FLAGS ?= -O1 -g1
+# The sanitizer stage builds only what `ctest -L unit` runs (target vft_unit_tests), at -O0 with
+# line tables only (-g1: the stacks in its reports still name file and line). Compiling dominates
+# this stage: with ASan, one test file took 12.1 CPU-s at -O1 -g1, 9.6 at -O0 -g1, 10.5 at -O0 -g
+# (2026-12-14); the build at -O1 took 21 minutes on 2 cores, its tests 173 s. Asserts stay on.
+SANITIZE_CXX_FLAGS ?= -O0 -g1
 
 test-sanitize: deps
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DVFT_SANITIZE=ON \
