@@ -205,29 +205,6 @@ struct Axis {
   const std::vector<double>* values;
 };
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (const char ch : s) {
-    switch (ch) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += ch;
-    }
-  }
-  return o;
-}
-
 }  // namespace
 
 void write_gridded_daveml(const std::filesystem::path& path, const GriddedData& d,
@@ -319,6 +296,29 @@ void write_gridded_daveml(const std::filesystem::path& path, const GriddedData& 
     }
     out << "</DAVEfunc>\n";
   });
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (const char ch : s) {
+    switch (ch) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += ch;
+    }
+  }
+  return o;
 }
 
 }  // namespace vft::db

@@ -20,6 +20,9 @@ struct ExportGrid {
 
 // "0.8", "0.6,0.8,0.9" or "start:step:stop" (stop included when on the step); `what` names the
 // option in errors (std::invalid_argument).
+// Text for an XML attribute or element: & < > " escaped.
+std::string xml_escape(const std::string& s);
+
 std::vector<double> parse_grid_axis(const std::string& text, const std::string& what);
 
 struct GriddedData {

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "db/export.hpp"
+
 namespace vft::surrogate {
 
 namespace {
@@ -15,29 +17,6 @@ namespace {
 std::string number(double v) { return fmt::format("{:.17g}", v); }
 
 std::string units_of(AeroVariable v) { return file_scale(v) == 1.0 ? "nd" : "deg"; }
-
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (const char ch : s) {
-    switch (ch) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += ch;
-    }
-  }
-  return o;
-}
 
 std::vector<double> refined(const std::vector<double>& bp, int refine) {
   std::vector<double> out;
@@ -65,15 +44,15 @@ void write_daveml(const std::filesystem::path& path, const SurrogateAeroModel& m
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
          "<DAVEfunc xmlns=\"http://daveml.org/2010/DAVEML\">\n"
-      << "  <fileHeader name=\"" << xml_escape(m.name()) << "\">\n"
+      << "  <fileHeader name=\"" << db::xml_escape(m.name()) << "\">\n"
       << "    <author name=\"vft surrogate export\" org=\"vft\"/>\n"
       << "    <description>"
-      << xml_escape(fmt::format("vft surrogate model (source: {} {}, sha256 {}); tables of "
-                                "the cubic B-spline terms on their breakpoints refined {} "
-                                "times, linear interpolation; body-axis coefficients about "
-                                "the model's moment reference",
-                                m.source().kind, m.source().description, m.source().sha256,
-                                options.refine))
+      << db::xml_escape(fmt::format("vft surrogate model (source: {} {}, sha256 {}); tables of "
+                                    "the cubic B-spline terms on their breakpoints refined {} "
+                                    "times, linear interpolation; body-axis coefficients about "
+                                    "the model's moment reference",
+                                    m.source().kind, m.source().description, m.source().sha256,
+                                    options.refine))
       << "</description>\n  </fileHeader>\n";
   for (AeroVariable v : inputs) {
     out << "  <variableDef name=\"" << file_name(v) << "\" varID=\"" << file_name(v)
