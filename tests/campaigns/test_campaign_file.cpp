@@ -51,7 +51,12 @@ TEST(CampaignFile, ExamplesReadWithTheirDocumentedShape) {
   EXPECT_EQ(d.configurations[1].deflections_deg.at("elevator"), -2.0);
 
   const CampaignSpec m = read_campaign_file(examples / "demo_small.toml");
-  EXPECT_EQ(expand_campaign(m).cases.size(), 3u);
+  // Three static alpha points and one forced pitch oscillation.
+  const CampaignPlan plan = expand_campaign(m);
+  ASSERT_EQ(plan.cases.size(), 4u);
+  EXPECT_EQ(std::count_if(plan.cases.begin(), plan.cases.end(),
+                          [](const Case& c) { return c.kind == SweepKind::forced_oscillation; }),
+            1);
 }
 
 TEST(CampaignFile, UnknownKeyNamesFileLineAndKey) {

@@ -38,6 +38,8 @@ std::string join_lines(const std::vector<std::string>& lines) {
 // One mutation of a kind chosen at random: the kinds a user's edits (or a broken file) produce.
 std::string mutate(const std::string& text, std::mt19937& rng) {
   auto lines = split_lines(text);
+  // An earlier truncation can leave nothing to edit; an empty file stays empty (and is an error).
+  if (lines.empty()) return text;
   auto pick = [&](std::size_t n) {
     return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
   };
