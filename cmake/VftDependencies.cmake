@@ -10,6 +10,7 @@ find_package(pugixml REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Ceres REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 

@@ -5,4 +5,4 @@ file(GLOB_RECURSE VFT_DB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(vft_db STATIC ${VFT_DB_SOURCES})
 vft_target_defaults(vft_db)
 target_link_libraries(vft_db PUBLIC vft_core nlohmann_json::nlohmann_json
-                             PRIVATE SQLite::SQLite3 vft_hdf5 fmt::fmt)
+                             PRIVATE SQLite::SQLite3 OpenSSL::Crypto vft_hdf5 fmt::fmt)
