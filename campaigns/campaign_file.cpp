@@ -306,6 +306,14 @@ Sweep read_sweep(const TomlTable& t, std::size_t index, const std::vector<Config
     s.kind = SweepKind::coupled;
     s.maneuver = t.string("maneuver");
     if (s.maneuver.empty()) throw t.error("maneuver", "expected a maneuver name or file");
+    if (auto params = t.optional_table("maneuver_parameters")) {
+      for (const auto& name : params->keys()) {
+        if (!is_identifier(name)) {
+          throw params->error(name, "expected a parameter name of letters, digits and '_'");
+        }
+        s.maneuver_parameters[name] = params->number(name);
+      }
+    }
     s.flcs = t.choice_or("flcs", {"none", "f16", "lqr"}, "f16");
     s.throttle = t.number_or("throttle", 0.5, NumberBounds::closed(0.0, 1.0));
     s.duration_s = t.number("duration_s", {0.0, 600.0, true, false});

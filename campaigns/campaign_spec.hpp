@@ -55,6 +55,7 @@ struct Sweep {
 
   // coupled: maneuver (name or file), FLCS and engine options handed to the task as given
   std::string maneuver;
+  std::map<std::string, double> maneuver_parameters;  // a built-in maneuver's parameters
   std::string flcs;
   double throttle = 0;
   double duration_s = 0;

@@ -108,11 +108,15 @@ nlohmann::json motion_json(const Case& c, const Sweep& sweep) {
               {"steps_per_cycle", sweep.steps_per_cycle}};
     case SweepKind::prescribed_maneuver:
       return {{"time_history_sha256", hash_file(*sweep.time_history)}};
-    case SweepKind::coupled:
-      return {{"maneuver", sweep.maneuver},
-              {"flcs", sweep.flcs},
-              {"throttle", sweep.throttle},
-              {"duration_s", sweep.duration_s}};
+    case SweepKind::coupled: {
+      nlohmann::json m = {{"maneuver", sweep.maneuver},
+                          {"flcs", sweep.flcs},
+                          {"throttle", sweep.throttle},
+                          {"duration_s", sweep.duration_s}};
+      // Only when given, so that the ids of coupled cases without parameters stay as they were.
+      if (!sweep.maneuver_parameters.empty()) m["parameters"] = sweep.maneuver_parameters;
+      return m;
+    }
   }
   return nullptr;
 }

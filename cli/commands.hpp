@@ -22,5 +22,6 @@ void register_db_commands(CLI::App& app);        // cli/db_command.cpp
 void register_campaign_commands(CLI::App& app);  // cli/campaign_command.cpp
 
 void register_surrogate_commands(CLI::App& app);  // cli/surrogate_command.cpp
+void register_screen_command(CLI::App& app);      // cli/screen_command.cpp
 
 }  // namespace vft::cli

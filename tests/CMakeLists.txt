@@ -89,6 +89,23 @@ file(GLOB FLIGHTSIM_VALIDATION_SOURCES CONFIGURE_DEPENDS
 vft_add_gtest(vft_flightsim_validation_tests LABELS validation
   SOURCES ${FLIGHTSIM_VALIDATION_SOURCES} LIBS vft_flightsim nlohmann_json::nlohmann_json)
 
+# flightsim/screening: loadout matrix file, increments, flags, thread independence and `vft
+# screen` through the executable with its rerun campaign through `vft campaign plan` (unit,
+# tests/flightsim/screening/*.cpp); the departure parameters against the F-16 reference data
+# (validation, tests/flightsim/screening/validation).
+file(GLOB SCREENING_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/flightsim/screening/*.cpp)
+vft_add_gtest(vft_screening_tests LABELS unit SOURCES ${SCREENING_TEST_SOURCES}
+  LIBS vft_flightsim vft_campaigns)
+if(TARGET vft_screening_tests)
+  add_dependencies(vft_screening_tests vft)
+  target_compile_definitions(vft_screening_tests PRIVATE VFT_EXECUTABLE="$<TARGET_FILE:vft>")
+endif()
+file(GLOB SCREENING_VALIDATION_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/flightsim/screening/validation/*.cpp)
+vft_add_gtest(vft_screening_validation_tests LABELS validation
+  SOURCES ${SCREENING_VALIDATION_SOURCES} LIBS vft_flightsim)
+
 # trim: unit tests (tests/trim/*.cpp) and the published trims (tests/trim/validation/*.cpp). The
 # trims are computed on flightsim's aircraft through trim's own interface.
 file(GLOB TRIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/trim/*.cpp)

@@ -1,0 +1,151 @@
+// `vft screen LOADOUTS.toml -o DIR`: desktop screening of store loadouts (docs/screening.md).
+// Every loadout at every flight condition on all cores, flags by risk threshold or top-N, the
+// report (CSV, JSON, HTML with plots from scripts/screening-report) and the rerun campaign of
+// coupled CFD cases for what was flagged.
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "campaigns/shell_quote.hpp"
+#include "cli/commands.hpp"
+#include "core/progress.hpp"
+#include "flightsim/f16_models.hpp"
+#include "flightsim/screening/loadout_matrix_file.hpp"
+#include "flightsim/screening/report_files.hpp"
+#include "flightsim/screening/rerun_campaign.hpp"
+#include "flightsim/screening/screening_runner.hpp"
+#include "surrogate/model_file.hpp"
+
+namespace vft::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace scr = flightsim::screening;
+
+struct ScreenOptions {
+  std::string file;
+  std::string out = "screening-output";
+  unsigned jobs = 0;
+  std::size_t strip_charts = 4;
+  bool no_html = false;
+};
+
+scr::ScreeningModels load_models(const scr::ScreeningSpec& spec) {
+  if (!spec.surrogate_file) return scr::table_models(spec);
+  scr::ScreeningModels m;
+  m.clean_aero = std::make_shared<const surrogate::SurrogateAeroModel>(
+      surrogate::read_model_file(*spec.surrogate_file));
+  m.engine = flightsim::make_f16_engine(spec.engine);
+  return m;
+}
+
+void run_screen(const ScreenOptions& o) {
+  const scr::ScreeningSpec spec = scr::read_loadout_matrix_file(o.file);
+  const scr::ScreeningModels models = load_models(spec);
+  const fs::path out = fs::absolute(o.out).lexically_normal();
+  fs::create_directories(out / "histories");
+  const auto tasks = static_cast<std::int64_t>(spec.loadouts.size() * spec.conditions.size());
+  std::cout << fmt::format("screening '{}': {} loadouts x {} conditions x {} maneuvers, aero {}\n",
+                           spec.name, spec.loadouts.size(), spec.conditions.size(),
+                           spec.maneuvers.size(),
+                           spec.surrogate_file ? spec.surrogate_file->string() : spec.aero_model);
+
+  scr::ScreeningResults results;
+  {
+    Progress progress("screening", tasks, std::cerr);
+    std::int64_t shown = 0;
+    scr::RunnerOptions ro;
+    ro.threads = o.jobs;
+    ro.progress = [&](std::int64_t done, std::int64_t) {
+      if (done > shown) progress.advance(done - shown);
+      shown = done;
+    };
+    results = scr::run_screening(spec, models, ro);
+    progress.finish();
+  }
+  scr::apply_flags(spec.flags, results);
+
+  std::vector<scr::WorstManeuver> worst = scr::worst_maneuvers(results, o.strip_charts);
+  for (std::size_t k = 0; k < worst.size(); ++k) {
+    const auto& r = results.conditions[worst[k].task];
+    if (!r.trimmed) continue;
+    const std::string name = fmt::format("histories/worst_{}.csv", k + 1);
+    scr::fly_maneuver(spec, models, r.loadout, r.condition, worst[k].maneuver)
+        .write_csv(out / name);
+    worst[k].history_file = name;
+  }
+  scr::write_summary_csv(out / "summary.csv", spec, results);
+  scr::write_criteria_csv(out / "criteria.csv", spec, results);
+  scr::write_departure_csv(out / "departure.csv", spec, results);
+  scr::write_json(out / "screening.json", spec, results, worst);
+
+  std::size_t flagged = 0;
+  for (const auto& r : results.conditions) flagged += r.flagged ? 1 : 0;
+  const auto cases = scr::rerun_cases(spec, results);
+  std::string campaign_note;
+  if (cases.empty()) {
+    campaign_note = "no rerun campaign: nothing flagged that can be rerun";
+  } else if (spec.rerun.mesh_file.empty()) {
+    campaign_note = "no rerun campaign: the file has no [rerun] mesh_file";
+  } else {
+    scr::write_text_file(out / "rerun_campaign.toml",
+                         scr::rerun_campaign_text(spec, results, out / "rerun.campaign"));
+    campaign_note = fmt::format("rerun campaign: {} (check it with `vft campaign plan`)",
+                                (out / "rerun_campaign.toml").string());
+  }
+
+  std::cout << fmt::format("{} of {} loadout/condition results flagged\n", flagged, tasks);
+  std::size_t shown = 0;
+  for (const auto& r : results.conditions) {
+    if (!r.flagged || shown >= 20) continue;
+    ++shown;
+    const auto& w = r.criteria[r.worst];
+    std::cout << fmt::format(
+        "  FLAG {} at M {:g} h {:g} m: risk {:.2f}, {}{} margin {:.4g} {}{}\n",
+        spec.loadouts[r.loadout].loadout.name, r.mach, r.altitude_m, r.risk, w.name,
+        w.maneuver.empty() ? "" : " (" + w.maneuver + ")", w.margin, w.unit,
+        results.loadouts[r.loadout].increment_basis == "estimated" ? " [increments estimated]"
+                                                                   : "");
+  }
+  std::cout << campaign_note << "\n";
+
+  if (!o.no_html) {
+    // Debian's python3 has python3-matplotlib (scripts/install-deps); VFT_PYTHON overrides it.
+    const char* env_python = std::getenv("VFT_PYTHON");
+    const std::string python = env_python && *env_python ? env_python : "/usr/bin/python3";
+    const std::string cmd = fmt::format(
+        "{} {} {} 2>&1", campaigns::shell_quote(python),
+        campaigns::shell_quote(std::string(VFT_SOURCE_DIR) + "/scripts/screening-report"),
+        campaigns::shell_quote(out.string()));
+    if (std::system(cmd.c_str()) != 0) {
+      std::cerr << "vft screen: warning: the HTML report failed (python3 with matplotlib is "
+                   "needed); the CSV and JSON files are written\n";
+    } else {
+      std::cout << "report: " << (out / "report.html").string() << "\n";
+    }
+  }
+}
+
+}  // namespace
+
+void register_screen_command(CLI::App& app) {
+  auto opt = std::make_shared<ScreenOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "screen", "Screen store loadouts: trims, modes, departure criteria, maneuvers, risk flags");
+  cmd->add_option("file", opt->file, "Loadout matrix file (TOML, docs/screening.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", opt->out, "Output folder")->capture_default_str();
+  cmd->add_option("-j,--jobs", opt->jobs, "Threads (default: all cores)");
+  cmd->add_option("--strip-charts", opt->strip_charts,
+                  "Worst maneuvers flown again for strip charts")
+      ->capture_default_str();
+  cmd->add_flag("--no-html", opt->no_html, "Skip the HTML report (CSV and JSON only)");
+  cmd->callback([opt] { run_screen(*opt); });
+}
+
+}  // namespace vft::cli

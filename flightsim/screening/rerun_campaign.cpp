@@ -1,0 +1,145 @@
+#include "flightsim/screening/rerun_campaign.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "core/units.hpp"
+#include "flightsim/screening/json_text.hpp"
+
+namespace vft::flightsim::screening {
+
+namespace {
+
+// A TOML float (always with a decimal point or exponent).
+std::string rerun_toml_number(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos &&
+      s.find("nan") == std::string::npos) {
+    s += ".0";
+  }
+  return s;
+}
+
+// TOML basic strings take the same escapes as JSON for what we write.
+std::string rerun_toml_string(const std::string& s) { return json_string(s); }
+
+bool rerun_is_departure(const std::string& name) { return name == "cn_beta_dyn" || name == "lcdp"; }
+
+}  // namespace
+
+std::vector<RerunCase> rerun_cases(const ScreeningSpec& spec, const ScreeningResults& results) {
+  std::vector<RerunCase> out;
+  const double threshold = spec.flags.risk_threshold;
+  for (std::size_t t = 0; t < results.conditions.size(); ++t) {
+    const ConditionResult& r = results.conditions[t];
+    if (!r.flagged || !r.trimmed) continue;
+    std::set<std::size_t> chosen;
+    for (std::size_t m = 0; m < r.maneuvers.size(); ++m) {
+      if (r.maneuvers[m].risk >= threshold) chosen.insert(m);
+    }
+    for (const auto& c : r.criteria) {
+      if (!rerun_is_departure(c.name) || c.risk < threshold) continue;
+      for (std::size_t m = 0; m < r.maneuvers.size(); ++m) {
+        const ManeuverSummary& s = r.maneuvers[m].summary;
+        if (s.alpha_min_rad <= c.at_alpha_rad + 1e-9 && c.at_alpha_rad <= s.alpha_max_rad + 1e-9) {
+          chosen.insert(m);
+        }
+      }
+    }
+    if (chosen.empty() && !r.maneuvers.empty()) {
+      std::size_t worst = 0;
+      for (std::size_t m = 1; m < r.maneuvers.size(); ++m) {
+        if (r.maneuvers[m].risk > r.maneuvers[worst].risk) worst = m;
+      }
+      chosen.insert(worst);
+    }
+    out.push_back({t, {chosen.begin(), chosen.end()}});
+  }
+  return out;
+}
+
+std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResults& results,
+                                const std::filesystem::path& work_dir) {
+  if (spec.rerun.mesh_file.empty()) {
+    throw std::invalid_argument("no [rerun] mesh_file: the rerun campaign needs a mesh");
+  }
+  const std::vector<RerunCase> cases = rerun_cases(spec, results);
+  std::string s = fmt::format(
+      "# Rerun campaign written by `vft screen` from {}: coupled CFD runs (kind \"coupled\") of\n"
+      "# the flagged loadouts, for the maneuvers that flagged them, at the conditions where they\n"
+      "# flagged, started from the screening's trim (alpha, throttle). Check it with\n"
+      "# `vft campaign plan`; docs/screening.md explains how the cases were chosen.\n\n",
+      spec.source.filename().string());
+  s += fmt::format(
+      "[campaign]\nname = {}\naircraft = {}\ndatabase = {}\nwork_dir = {}\n\n",
+      rerun_toml_string(spec.name + "_rerun"), rerun_toml_string(spec.aircraft_file.string()),
+      rerun_toml_string(spec.rerun.database.string()), rerun_toml_string(work_dir.string()));
+  s += fmt::format("[mesh]\nfile = {}\naxes = {}\n",
+                   rerun_toml_string(spec.rerun.mesh_file.string()),
+                   rerun_toml_string(spec.rerun.mesh_axes));
+  if (!spec.rerun.markers.empty()) {
+    std::vector<std::string> m;
+    for (const auto& [k, v] : spec.rerun.markers) {
+      m.push_back(fmt::format("{} = {}", rerun_toml_string(k), rerun_toml_string(v)));
+    }
+    s += fmt::format("markers = {{ {} }}\n", fmt::join(m, ", "));
+  }
+  s += "\n";
+  // One configuration per flagged loadout, in loadout order.
+  std::set<std::size_t> loadouts;
+  for (const auto& c : cases) loadouts.insert(results.conditions[c.task].loadout);
+  for (const std::size_t l : loadouts) {
+    const Loadout& lo = spec.loadouts[l].loadout;
+    std::vector<std::string> stores;
+    for (const auto& st : lo.stores) {
+      stores.push_back(
+          rerun_toml_string(fmt::format("{}={}@{}", st.station, st.store, st.fuel_fraction)));
+    }
+    s += fmt::format("[[configurations]]\nname = {}\nstores = [{}]\n", rerun_toml_string(lo.name),
+                     fmt::join(stores, ", "));
+    s += fmt::format("# store increments: {}\n\n", results.loadouts[l].increment_basis);
+  }
+  for (const auto& c : cases) {
+    const ConditionResult& r = results.conditions[c.task];
+    const CriterionResult& w = r.criteria[r.worst];
+    for (const std::size_t m : c.maneuvers) {
+      const ManeuverSpec& ms = spec.maneuvers[m];
+      std::vector<std::string> params;
+      for (const auto& [k, v] : ms.params)
+        params.push_back(fmt::format("{} = {}", k, rerun_toml_number(v)));
+      s += fmt::format(
+          "# {} at Mach {}, {} m: risk {:.3f} ({}{}, margin {:.4g} {}); maneuver '{}' risk "
+          "{:.3f}\n",
+          spec.loadouts[r.loadout].loadout.name, r.mach, r.altitude_m, r.risk, w.name,
+          w.maneuver.empty() ? "" : " in " + w.maneuver, w.margin, w.unit, ms.label,
+          r.maneuvers[m].risk);
+      s += fmt::format(
+          "[[sweeps]]\nkind = \"coupled\"\nconfigurations = [{}]\nmach = {}\naltitude_m = {}\n"
+          "maneuver = {}\nflcs = {}\nthrottle = {}\nduration_s = {}\nalpha_deg = {}\n",
+          rerun_toml_string(spec.loadouts[r.loadout].loadout.name), rerun_toml_number(r.mach),
+          rerun_toml_number(r.altitude_m), rerun_toml_string(ms.name),
+          rerun_toml_string(spec.rerun.flcs),
+          rerun_toml_number(std::clamp(r.trim_throttle, 0.0, 1.0)),
+          rerun_toml_number(ms.duration_s), rerun_toml_number(r.trim_alpha_rad / units::deg));
+      if (!params.empty()) {
+        s += fmt::format("maneuver_parameters = {{ {} }}\n", fmt::join(params, ", "));
+      }
+      s += "\n";
+    }
+  }
+  for (const auto& r : results.conditions) {
+    if (r.flagged && !r.trimmed) {
+      s += fmt::format("# not rerun: {} at Mach {}, {} m has no trim ({})\n",
+                       spec.loadouts[r.loadout].loadout.name, r.mach, r.altitude_m, r.trim_message);
+    }
+  }
+  if (cases.empty()) s += "# no loadout was flagged: nothing to rerun\n";
+  return s;
+}
+
+}  // namespace vft::flightsim::screening

@@ -1,0 +1,86 @@
+// Coupled sweeps (the reruns `vft screen` writes): reading, validation of the maneuver
+// parameters, expansion into cases whose ids depend on the parameters only when given.
+#include <gtest/gtest.h>
+
+#include "campaign_test_support.hpp"
+#include "campaigns/campaign_file.hpp"
+#include "campaigns/case_expansion.hpp"
+#include "core/error.hpp"
+
+namespace vft::campaigns {
+namespace {
+
+using testing::campaign_text;
+using testing::ScratchDir;
+
+std::string coupled_text(const std::string& extra) {
+  return campaign_text(R"(
+[[configurations]]
+name = "centre tank"
+stores = ["5=tank_300gal@1"]
+
+[[sweeps]]
+kind = "coupled"
+mach = [0.5, 0.6]
+altitude_m = 3000.0
+maneuver = "loaded_roll"
+throttle = 0.4
+duration_s = 9.0
+alpha_deg = 4.5
+)" + extra);
+}
+
+CampaignSpec read_coupled(const ScratchDir& dir, const std::string& text) {
+  dir.write("mesh.su2", testing::kTestMesh);
+  return read_campaign_string(text, "coupled.toml", dir.path());
+}
+
+TEST(CoupledSweep, ReadsAndExpandsWithParameters) {
+  ScratchDir dir("coupled");
+  const CampaignSpec spec =
+      read_coupled(dir, coupled_text("maneuver_parameters = { load_factor_g = 6.0 }\n"));
+  ASSERT_EQ(spec.sweeps.size(), 1u);
+  const Sweep& s = spec.sweeps[0];
+  EXPECT_EQ(s.kind, SweepKind::coupled);
+  EXPECT_EQ(s.maneuver, "loaded_roll");
+  EXPECT_EQ(s.flcs, "f16");
+  EXPECT_DOUBLE_EQ(s.throttle, 0.4);
+  EXPECT_EQ(s.maneuver_parameters.at("load_factor_g"), 6.0);
+  const CampaignPlan plan = expand_campaign(spec);
+  ASSERT_EQ(plan.cases.size(), 2u);  // two Mach numbers
+  EXPECT_EQ(plan.cases[0].shard_case.kind, db::CaseKind::coupled);
+  EXPECT_EQ(plan.cases[0].shard_case.motion.at("parameters").at("load_factor_g"), 6.0);
+  EXPECT_EQ(plan.cases[0].shard_case.motion.at("maneuver"), "loaded_roll");
+  EXPECT_EQ(plan.tasks.size(), 2u);  // unsteady: one case per task
+}
+
+TEST(CoupledSweep, ParametersChangeTheIdOnlyWhenGiven) {
+  ScratchDir dir("ids");
+  const auto plain = expand_campaign(read_coupled(dir, coupled_text("")));
+  const auto four = expand_campaign(
+      read_coupled(dir, coupled_text("maneuver_parameters = { load_factor_g = 4.0 }\n")));
+  const auto six = expand_campaign(
+      read_coupled(dir, coupled_text("maneuver_parameters = { load_factor_g = 6.0 }\n")));
+  EXPECT_FALSE(plain.cases[0].shard_case.motion.contains("parameters"));
+  EXPECT_NE(plain.cases[0].id, four.cases[0].id);
+  EXPECT_NE(four.cases[0].id, six.cases[0].id);
+  EXPECT_EQ(six.cases[0].id,
+            expand_campaign(
+                read_coupled(dir, coupled_text("maneuver_parameters = { load_factor_g = 6.0 }\n")))
+                .cases[0]
+                .id);
+}
+
+TEST(CoupledSweep, BadParameterIsAnInputErrorNamingTheKey) {
+  ScratchDir dir("bad");
+  try {
+    (void)read_coupled(dir, coupled_text("maneuver_parameters = { load_factor_g = \"six\" }\n"));
+    FAIL() << "accepted a string parameter";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "sweeps[0].maneuver_parameters.load_factor_g");
+    EXPECT_TRUE(e.where().line.has_value());
+  }
+}
+
+}  // namespace
+}  // namespace vft::campaigns
