@@ -1,6 +1,7 @@
 # vft_surrogate: Ceres-fitted aero models from the database (docs/surrogate.md).
 add_library(vft_surrogate STATIC
   bspline.cpp
+  gaussian_process.cpp
   model.cpp
   fit.cpp
   model_file.cpp

@@ -11,7 +11,19 @@
 #include <random>
 #include <stdexcept>
 
+#include "surrogate/gaussian_process.hpp"
+
 namespace vft::surrogate {
+
+std::string_view to_string(ModelFamily f) {
+  return f == ModelFamily::gaussian_process ? "gaussian_process" : "bspline";
+}
+
+std::optional<ModelFamily> model_family_from_string(std::string_view s) {
+  if (s == "bspline") return ModelFamily::bspline;
+  if (s == "gaussian_process" || s == "gp") return ModelFamily::gaussian_process;
+  return std::nullopt;
+}
 
 namespace {
 
@@ -349,6 +361,10 @@ CoefficientFitSummary fit_group(SurrogateModel& model, const std::vector<std::si
 
 SurrogateModel fit_model(const ModelSpec& spec, const Dataset& data, const FitOptions& options,
                          FitSummary* summary) {
+  if (spec.family != ModelFamily::bspline) {
+    throw std::invalid_argument(
+        "fit_model fits B-splines; a gaussian_process spec is fitted by fit_gaussian_process");
+  }
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Axis> axes;
   std::map<AeroVariable, int> axis_of;
@@ -437,8 +453,56 @@ SurrogateModel fit_model(const ModelSpec& spec, const Dataset& data, const FitOp
       out.parts.push_back(fit_group(model, rgroup, rows, true, options, name));
     }
   }
+  out.mirror = mirror_asymmetry(data.points);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return model;
+}
+
+MirrorAsymmetry mirror_asymmetry(const std::vector<StaticPoint>& points) {
+  MirrorAsymmetry a;
+  // Inputs rounded to 1e-9 of their unit as the key; the mirror image's key negates the
+  // antisymmetric ones.
+  auto key = [](const AeroInput& in, bool mirror) {
+    std::array<long long, kAeroVariableCount> k{};
+    for (int i = 0; i < kAeroVariableCount; ++i) {
+      const auto v = static_cast<AeroVariable>(i);
+      double x = get(in, v);
+      if (mirror && is_antisymmetric(v)) x = -x;
+      k[static_cast<std::size_t>(i)] = std::llround(x * 1e9);
+    }
+    return k;
+  };
+  std::map<std::array<long long, kAeroVariableCount>, std::size_t> index;
+  std::array<double, kCoefficientCount> lo, hi;
+  lo.fill(INFINITY);
+  hi.fill(-INFINITY);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    index.emplace(key(points[i].input, false), i);
+    for (std::size_t c = 0; c < kCoefficientCount; ++c) {
+      const double y = points[i].value[c];
+      if (!std::isfinite(y)) continue;
+      lo[c] = std::min(lo[c], y);
+      hi[c] = std::max(hi[c], y);
+    }
+  }
+  for (std::size_t c = 0; c < kCoefficientCount; ++c) {
+    a.range[c] = hi[c] > lo[c] ? hi[c] - lo[c] : 0.0;
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto mk = key(points[i].input, true);
+    if (mk == key(points[i].input, false)) continue;  // its own image (beta = 0, no roll...)
+    const auto it = index.find(mk);
+    if (it == index.end() || it->second < i) continue;  // count each pair once
+    ++a.pairs;
+    for (int c = 0; c < kCoefficientCount; ++c) {
+      const auto k = static_cast<std::size_t>(c);
+      const double y = points[i].value[k], ym = points[it->second].value[k];
+      if (!std::isfinite(y) || !std::isfinite(ym)) continue;
+      const double s = is_lateral(c) ? -1.0 : 1.0;
+      a.max_abs[k] = std::max(a.max_abs[k], std::fabs(y - s * ym));
+    }
+  }
+  return a;
 }
 
 ErrorStats measure_errors(const AeroModel& model, const std::vector<StaticPoint>& points) {
@@ -496,10 +560,15 @@ ErrorStats cross_validate(const ModelSpec& spec, const Dataset& data, const FitO
         train.points.push_back(data.points[i]);
       }
     }
-    SurrogateModel m = fit_model(spec, train, options);
-    m.out_of_box = OutOfBox::clamp_warn_once;
+    std::optional<SurrogateModel> bs;
+    std::optional<GaussianProcessModel> gp;
+    if (spec.family == ModelFamily::gaussian_process) {
+      gp = fit_gaussian_process(spec, train, options.gp);
+    } else {
+      bs = fit_model(spec, train, options);
+    }
     for (std::size_t i : test) {
-      const auto v = m.evaluate(data.points[i].input);
+      const auto v = gp ? gp->evaluate(data.points[i].input) : bs->evaluate(data.points[i].input);
       for (std::size_t k = 0; k < kCoefficientCount; ++k)
         err[i][k] = v[k] - data.points[i].value[k];
     }

@@ -35,10 +35,17 @@ struct TermSpec {
   std::optional<AeroVariable> multiplier;
 };
 
+// The model family a spec is fitted as: tensor-product B-splines (fit_model) or Gaussian
+// processes over the same terms (surrogate/gaussian_process.hpp).
+enum class ModelFamily { bspline, gaussian_process };
+std::string_view to_string(ModelFamily f);
+std::optional<ModelFamily> model_family_from_string(std::string_view s);
+
 struct ModelSpec {
   std::vector<AxisSpec> axes;
   std::vector<TermSpec> terms;
   bool symmetric_configuration = true;
+  ModelFamily family = ModelFamily::bspline;
 };
 
 // A static point: inputs (SI) and the six coefficients (NaN where not known).
@@ -65,11 +72,25 @@ struct Dataset {
 
 enum class RobustLoss { none, huber, cauchy };
 
+enum class GpKernel { matern52, squared_exponential };
+std::string_view to_string(GpKernel k);
+std::optional<GpKernel> gp_kernel_from_string(std::string_view s);
+
+// Options of the Gaussian-process fit (surrogate/gaussian_process.hpp).
+struct GpOptions {
+  GpKernel kernel = GpKernel::matern52;
+  double noise_floor = 1e-10;         // least noise variance of the scaled targets (nugget)
+  double initial_length_scale = 0.3;  // in units of each input axis's range
+  int max_iterations = 200;           // L-BFGS iterations per process
+  std::size_t max_points = 2500;      // O(n^3): more points in one process is an error
+};
+
 struct FitOptions {
   double smoothing = 1e-4;  // lambda, relative: see fit.cpp (scaled by the data count)
   RobustLoss loss = RobustLoss::huber;
   double robust_scale = 0.02;  // the loss's scale, as a fraction of each coefficient's range
   int max_iterations = 50;
+  GpOptions gp;  // ModelFamily::gaussian_process only
 };
 
 struct CoefficientFitSummary {
@@ -82,9 +103,28 @@ struct CoefficientFitSummary {
   int iterations = 0;
 };
 
+// How far static data depart from the mirror symmetry of a symmetric configuration: over the
+// pairs of points that are each other's mirror image (beta, p_hat, r_hat, aileron, rudder
+// negated, the other inputs equal), the largest |C(x) - s C(M x)| per coefficient, s = -1 for
+// CY, Cl, Cn and +1 for CX, CZ, Cm. A symmetric fit represents only the symmetric part of the
+// data: where this is not ~0 (the Stevens-Lewis tables' aileron and rudder tables are functions
+// of signed beta and not mirror images, for one), fit the data as asymmetric. Points with their
+// mirror images added by add_mirror_images are symmetric by construction.
+struct MirrorAsymmetry {
+  std::size_t pairs = 0;
+  std::array<double, kCoefficientCount> max_abs{};
+  std::array<double, kCoefficientCount> range{};  // of the coefficient over all points
+  double percent_of_range(int c) const {
+    const auto k = static_cast<std::size_t>(c);
+    return range[k] > 0 ? 100.0 * max_abs[k] / range[k] : 0.0;
+  }
+};
+MirrorAsymmetry mirror_asymmetry(const std::vector<StaticPoint>& points);
+
 struct FitSummary {
   std::vector<CoefficientFitSummary> parts;
   double seconds = 0;
+  MirrorAsymmetry mirror;  // of the static points (fit_model, fit_gaussian_process)
 };
 
 // std::invalid_argument for an inconsistent spec (a variable without an axis, odd symmetry on

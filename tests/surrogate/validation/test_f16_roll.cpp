@@ -24,28 +24,51 @@ std::vector<double> range_deg(double lo, double step, double hi) {
   return v;
 }
 
-// The surrogate of the Stevens-Lewis tables for flight: knots every 2.5 deg in alpha (half the
-// table spacing: with knots only on the 5-deg breakpoints the roll-rate history missed by 5.3 %
-// of its range, with 2.5 deg by 0.4 %), on the table breakpoints in beta (5 deg) and elevator
-// (12 deg, ends at the actuator limits +-25 deg, where the tables extrapolate), data at the
-// knots and half-way between them (the tables interpolate linearly there; the cubic follows in
-// the least-squares sense).
+// The surrogate of the Stevens-Lewis tables for flight: knots every 2.5 deg in alpha and in beta
+// (half the tables' 5-deg spacing: with knots on the 5-deg breakpoints the cubic cannot follow
+// the tables' straight segments between kinks - roll rate missed by 5.3 % of its range with
+// 5-deg alpha knots, alpha and beta by 3.4 % and 2.2 % with 5-deg beta knots), on the table
+// breakpoints in elevator (12 deg, ends at the actuator limits +-25 deg, where the tables
+// extrapolate); data at the knots and, in alpha, half-way between them (the tables interpolate
+// linearly there; the cubic follows in the least-squares sense).
+//
+// Fitted as an asymmetric configuration: the tables are not mirror-symmetric. Their aileron and
+// rudder tables (DLDA, DNDA, DLDR, DNDR) are functions of signed beta and not mirror images of
+// themselves (DNDA at alpha 0: -0.006, -0.010, -0.014 at beta -10, 0, 10 deg), so Cl and Cn
+// with a deflection are not odd in beta. A symmetric fit keeps only the even part of Cn_da(beta)
+// and departs from the tables by 7 % of the alpha history (measured: alpha 7.5 %, beta 4.5 %
+// with 5-deg beta knots, 5.2 % and 3.3 % with 2.5-deg ones); the test checks that the data show
+// the asymmetry (surrogate::mirror_asymmetry).
 std::shared_ptr<const AeroModel> fitted_stevens_lewis(const AeroModel& sl) {
   Grid knots;
   knots.alpha = range_deg(-10, 2.5, 45);
-  knots.beta = range_deg(-30, 5, 30);
+  knots.beta = range_deg(-30, 2.5, 30);
   knots.elevator = deg({-25, -12, 0, 12, 25});
   Grid data = knots;
   data.alpha = range_deg(-10, 1.25, 45);
-  data.beta = range_deg(-30, 2.5, 30);
   data.elevator = deg({-25, -18, -12, -6, 0, 6, 12, 18, 25});
   Dataset d;
   d.points = static_points(sl, data, [](double, double) { return true; });
   d.derivatives = derivative_points(sl, data.alpha);
+  // The asymmetry, on the fit's points and their mirror images' deflections (the fit's aileron
+  // and rudder points are at +20 and +30 deg only).
+  Grid mirrored = data;
+  mirrored.aileron = -data.aileron;
+  mirrored.rudder = -data.rudder;
+  std::vector<StaticPoint> check = d.points;
+  for (const StaticPoint& p : static_points(sl, mirrored, [](double, double) { return true; })) {
+    if (p.input.controls.aileron_rad != 0 || p.input.controls.rudder_rad != 0) check.push_back(p);
+  }
+  const MirrorAsymmetry mirror = mirror_asymmetry(check);
+  std::cout << fmt::format("mirror pairs {}, asymmetry Cl {:.3f} %, Cn {:.3f} % of range\n",
+                           mirror.pairs, mirror.percent_of_range(3), mirror.percent_of_range(5));
+  EXPECT_GT(mirror.percent_of_range(5), 1.0);
   FitOptions opt;
   opt.loss = RobustLoss::none;  // table data: no outliers to down-weight
+  ModelSpec spec = f16_spec(knots);
+  spec.symmetric_configuration = false;
   FitSummary fs;
-  auto model = fit_model(f16_spec(knots), d, opt, &fs);
+  auto model = fit_model(spec, d, opt, &fs);
   std::cout << "fit " << d.points.size() << " points in " << fs.seconds << " s\n";
   return std::make_shared<SurrogateAeroModel>(model, sl.reference(), "surrogate of Stevens-Lewis");
 }
@@ -95,12 +118,9 @@ TEST(SurrogateFlight, TrimAndFullRollMatchTheStevensLewisTables) {
     }
     std::cout << fmt::format("{:<10} range {:.5f}, worst difference {:.5f} = {:.3f} % of range\n",
                              col, hi - lo, worst, 100 * worst / (hi - lo));
-    // The bar is 2 % of each history's range over the whole maneuver. Roll rate meets
-    // it (0.4 % measured). alpha and beta do not (7.5 % and 4.5 % measured: 0.22 deg of a 3-deg
-    // alpha range, 0.16 deg of 3.5 deg of sideslip; the cubic cannot follow the tables' kinks at
-    // their breakpoints, which the flight crosses): they are held to 10 % here, and the gap is
-    // an open point of docs/surrogate.md.
-    EXPECT_LE(worst, (col == "p_rad_s" ? 0.02 : 0.10) * (hi - lo)) << col;
+    // The bar: 2 % of each history's range over the whole maneuver (measured: alpha
+    // 0.93 %, beta 0.82 %, roll rate 0.11 %).
+    EXPECT_LE(worst, 0.02 * (hi - lo)) << col;
   }
   // The roll happened (the stick is released after 340 deg): roll rate well above 1 rad/s.
   const auto p = ref.history.column("p_rad_s");
