@@ -3,7 +3,7 @@
 // modes and flying qualities, departure sweep -5..45 deg, pitch doublet, 360-degree roll,
 // loaded roll, max-g pull-up, rudder doublet, wind-up turn with the F-16 FLCS). The loadouts are
 // every combination of the example's five stations (32, asymmetric ones included).
-//   build-scr/bench/bench_screening --benchmark_min_time=20s   (bench/RESULTS.md)
+//   build-scr/bench/bench_screening --benchmark_min_time=20   (bench/RESULTS.md)
 #include <benchmark/benchmark.h>
 
 #include "flightsim/data_paths.hpp"

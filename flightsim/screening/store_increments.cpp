@@ -54,10 +54,36 @@ IncrementValues increment_at(const StoreIncrement& inc, double alpha_rad) {
 }
 
 IncrementValues LoadoutIncrement::at(double alpha_rad) const {
-  IncrementValues v;
-  for (const StoreIncrement* p : parts) increment_add(v, increment_at(*p, alpha_rad));
-  return v;
+  const auto& x = grid_rad;
+  if (x.empty()) return {};
+  if (alpha_rad <= x.front()) return grid_values.front();
+  if (alpha_rad >= x.back()) return grid_values.back();
+  const auto i =
+      static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), alpha_rad) - x.begin()) - 1;
+  const double t = (alpha_rad - x[i]) / (x[i + 1] - x[i]);
+  const IncrementValues& a = grid_values[i];
+  const IncrementValues& b = grid_values[i + 1];
+  const auto lerp = [t](double u, double w) { return u + t * (w - u); };
+  return {lerp(a.dCX, b.dCX),           lerp(a.dCZ, b.dCZ),           lerp(a.dCm, b.dCm),
+          lerp(a.dCY0, b.dCY0),         lerp(a.dCl0, b.dCl0),         lerp(a.dCn0, b.dCn0),
+          lerp(a.dCY_beta, b.dCY_beta), lerp(a.dCl_beta, b.dCl_beta), lerp(a.dCn_beta, b.dCn_beta)};
 }
+
+namespace {
+
+void increment_build_grid(LoadoutIncrement& inc) {
+  std::set<double> grid;
+  for (const StoreIncrement* p : inc.parts) grid.insert(p->alpha_rad.begin(), p->alpha_rad.end());
+  inc.grid_rad.assign(grid.begin(), grid.end());
+  inc.grid_values.clear();
+  for (const double a : inc.grid_rad) {
+    IncrementValues v;
+    for (const StoreIncrement* p : inc.parts) increment_add(v, increment_at(*p, a));
+    inc.grid_values.push_back(v);
+  }
+}
+
+}  // namespace
 
 LoadoutIncrement loadout_increment(const std::vector<StoreIncrement>& increments,
                                    const Loadout& loadout) {
@@ -71,6 +97,7 @@ LoadoutIncrement loadout_increment(const std::vector<StoreIncrement>& increments
     if (increment_store_set(inc.stores) == mine) {
       out.parts = {&inc};
       out.basis = "given";
+      increment_build_grid(out);
       return out;
     }
   }
@@ -94,6 +121,7 @@ LoadoutIncrement loadout_increment(const std::vector<StoreIncrement>& increments
   } else {
     out.basis = "estimated";
   }
+  increment_build_grid(out);
   return out;
 }
 

@@ -24,6 +24,11 @@ struct LoadoutIncrement {
   std::vector<const StoreIncrement*> parts;  // borrowed from the spec
   std::string basis;                         // "clean", "given", "estimated", "none"
   std::vector<std::string> missing;          // "5=tank_300gal": stores without data
+  // The sum of the parts on the union of their alpha breakpoints (exact: a sum of piecewise
+  // linear functions is linear between the union's breakpoints, and constant beyond its ends):
+  // one breakpoint search per evaluation whatever the number of parts.
+  std::vector<double> grid_rad;
+  std::vector<IncrementValues> grid_values;
   IncrementValues at(double alpha_rad) const;
   bool estimated() const { return basis == "estimated"; }
 };
