@@ -28,8 +28,14 @@ export SLURM_CONF ?= /tmp/slurm-local/etc/slurm.conf
 deps:
 	@bash scripts/install-deps
 
+# RelWithDebInfo with line tables only (-g1): backtraces and profiles still name file and line,
+# and a unity batch compiles in 8.2 CPU-s instead of 14.4 with full debug information (-g; 7.6
+# without any), measured 2026-12-14. Debug sessions that need variables: a Debug tree of your own.
+BUILD_CXX_FLAGS ?= -O2 -g1 -DNDEBUG
+
 build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_FLAGS) >/dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(BUILD_CXX_FLAGS)" $(CMAKE_FLAGS) >/dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 
 test: format-check test-main test-sanitize

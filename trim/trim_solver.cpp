@@ -7,14 +7,14 @@
 #include <cmath>
 #include <limits>
 #include <nlopt.hpp>
-#include <numbers>
 #include <stdexcept>
+
+#include "core/units.hpp"
 
 namespace vft::trim {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
@@ -168,7 +168,7 @@ TrimResult solve_trim(const TrimmableAircraft& aircraft, const TrimTarget& targe
   // Multi-start: the F-16 has more than one local minimum of the squared residual near stall.
   for (double alpha_deg : {3.0, 8.0, 15.0, 25.0}) {
     for (double throttle : {0.2, 0.6}) {
-      FreeVector f = clamp_to({throttle, 0, 0, 0, alpha_deg * kDeg, 0}, b);
+      FreeVector f = clamp_to({throttle, 0, 0, 0, alpha_deg * units::deg, 0}, b);
       ++result.starts;
       double n = run_nlopt(nlopt::LD_SLSQP, problem, b, f, options.max_evaluations_per_start);
       n = newton_polish(problem, b, f, options.newton_iterations);
@@ -252,13 +252,13 @@ std::string TrimResult::report() const {
   const auto& u = controls;
   std::string s = message + "\n";
   s += fmt::format("  throttle   {:10.6f}          elevator {:10.5f} deg\n", u.throttle,
-                   u.elevator_rad / kDeg);
-  s += fmt::format("  aileron    {:10.5f} deg      rudder   {:10.5f} deg\n", u.aileron_rad / kDeg,
-                   u.rudder_rad / kDeg);
-  s += fmt::format("  alpha      {:10.5f} deg      beta     {:10.5f} deg\n", x.alpha_rad / kDeg,
-                   x.beta_rad / kDeg);
-  s += fmt::format("  phi        {:10.5f} deg      theta    {:10.5f} deg\n", x.phi_rad / kDeg,
-                   x.theta_rad / kDeg);
+                   u.elevator_rad / units::deg);
+  s += fmt::format("  aileron    {:10.5f} deg      rudder   {:10.5f} deg\n",
+                   u.aileron_rad / units::deg, u.rudder_rad / units::deg);
+  s += fmt::format("  alpha      {:10.5f} deg      beta     {:10.5f} deg\n",
+                   x.alpha_rad / units::deg, x.beta_rad / units::deg);
+  s += fmt::format("  phi        {:10.5f} deg      theta    {:10.5f} deg\n", x.phi_rad / units::deg,
+                   x.theta_rad / units::deg);
   s += fmt::format("  p q r      {:.6f} {:.6f} {:.6f} rad/s   engine power {:.4f}\n", x.p_rad_s,
                    x.q_rad_s, x.r_rad_s, x.engine_power);
   s += fmt::format(

@@ -3,14 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
-namespace vft::trim {
+#include "core/units.hpp"
 
-namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
-}
+namespace vft::trim {
 
 std::string to_string(TrimKind k) {
   switch (k) {
@@ -61,11 +58,12 @@ std::string TrimTarget::describe() const {
       what = fmt::format("a steady roll at {:.4g} rad/s", roll_rate_rad_s);
       break;
     case TrimKind::steady_heading_sideslip:
-      what = fmt::format("a steady-heading sideslip at beta = {:.3g} deg", sideslip_rad / kDeg);
+      what =
+          fmt::format("a steady-heading sideslip at beta = {:.3g} deg", sideslip_rad / units::deg);
       break;
   }
   return fmt::format("{} at V = {:.1f} m/s, h = {:.0f} m, gamma = {:.2f} deg", what, airspeed_m_s,
-                     altitude_m, flight_path_angle_rad / kDeg);
+                     altitude_m, flight_path_angle_rad / units::deg);
 }
 
 const std::array<const char*, kTrimFreeCount>& free_variable_names(TrimKind k) {

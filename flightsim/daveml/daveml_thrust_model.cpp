@@ -17,8 +17,8 @@ using daveml::DavemlModel;
 namespace {
 
 // The F-16 propulsion file has 3 inputs and 13 variables: stack buffers are ample.
-constexpr std::size_t kStackInputs = 16;
-constexpr std::size_t kStackValues = 128;
+constexpr std::size_t kThrustStackInputs = 16;
+constexpr std::size_t kThrustStackValues = 128;
 
 int input_slot(const DavemlModel& model, const std::string& var_id) {
   const int slot = model.input_index_of(var_id);
@@ -51,7 +51,7 @@ DavemlThrustModel::DavemlThrustModel(DavemlModel model, const DavemlThrustMappin
     throw InputError({model_.file(), {}, {}, "thrust mapping"},
                      fmt::format("'{}' is not a variable of the model", mapping.thrust_var));
   }
-  if (default_inputs_.size() > kStackInputs || model_.variable_count() > kStackValues) {
+  if (default_inputs_.size() > kThrustStackInputs || model_.variable_count() > kThrustStackValues) {
     throw InputError({model_.file(), {}, {}, "thrust mapping"},
                      "the propulsion model is larger than DavemlThrustModel supports (16 inputs, "
                      "128 variables)");
@@ -59,8 +59,8 @@ DavemlThrustModel::DavemlThrustModel(DavemlModel model, const DavemlThrustMappin
 }
 
 double DavemlThrustModel::thrust_N(double power_percent, double mach, double altitude_m) const {
-  std::array<double, kStackInputs> inputs;
-  std::array<double, kStackValues> values;
+  std::array<double, kThrustStackInputs> inputs;
+  std::array<double, kThrustStackValues> values;
   std::copy(default_inputs_.begin(), default_inputs_.end(), inputs.begin());
   inputs[static_cast<std::size_t>(power_slot_)] = power_percent;
   inputs[static_cast<std::size_t>(mach_slot_)] = mach;

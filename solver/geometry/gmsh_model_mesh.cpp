@@ -8,6 +8,7 @@
 
 #include "solver/geometry/geometry_error.hpp"
 #include "solver/geometry/gmsh_session.hpp"
+#include "solver/geometry/node_triple.hpp"
 #include "solver/mesh/check_mesh.hpp"
 #include "solver/mesh/write_su2.hpp"
 
@@ -17,17 +18,7 @@ namespace {
 constexpr int kGmshTriangle = 2;     // Gmsh element type: 3-node triangle
 constexpr int kGmshTetrahedron = 4;  // Gmsh element type: 4-node tetrahedron
 
-using Triple = std::array<NodeIndex, 3>;
-
-struct TripleHash {
-  std::size_t operator()(const Triple& t) const noexcept {
-    std::size_t h = std::hash<NodeIndex>{}(t[0]);
-    h = h * 1000003U ^ std::hash<NodeIndex>{}(t[1]);
-    return h * 1000003U ^ std::hash<NodeIndex>{}(t[2]);
-  }
-};
-
-Triple sorted(Triple t) {
+NodeTriple sorted(NodeTriple t) {
   std::sort(t.begin(), t.end());
   return t;
 }
@@ -42,7 +33,7 @@ double orient3d(const Point& a, const Point& b, const Point& c, const Point& d) 
 
 struct RawSurface {
   std::string name;
-  std::vector<Triple> triangles;  // Gmsh node tags
+  std::vector<NodeTriple> triangles;  // Gmsh node tags
 };
 
 }  // namespace
@@ -133,7 +124,7 @@ Mesh mesh_from_gmsh_model(const std::string& source) {
   }
 
   // The node opposite each boundary triangle in its tetrahedron decides the outward order.
-  std::unordered_map<Triple, NodeIndex, TripleHash> opposite;
+  std::unordered_map<NodeTriple, NodeIndex, NodeTripleHash> opposite;
   for (auto& surface : surfaces) {
     for (auto& tri : surface.triangles) {
       for (auto& node : tri) {
@@ -161,7 +152,7 @@ Mesh mesh_from_gmsh_model(const std::string& source) {
   for (const auto& surface : surfaces) {
     BoundaryMarker& marker = mesh.markers.emplace_back();
     marker.name = surface.name;
-    for (Triple tri : surface.triangles) {
+    for (NodeTriple tri : surface.triangles) {
       const NodeIndex d = opposite.at(sorted(tri));
       if (d < 0) {
         throw GeometryError(source + ": a triangle of boundary '" + surface.name +

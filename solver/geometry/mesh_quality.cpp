@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solver/geometry/geometry_error.hpp"
+#include "solver/geometry/node_triple.hpp"
 #include "solver/mesh/cell_geometry.hpp"
 
 namespace vft::solver::geometry {
@@ -49,15 +50,6 @@ std::array<double, 6> dihedral_angles(const std::array<Point, 4>& p) {
   return angles;
 }
 
-using Triple = std::array<NodeIndex, 3>;
-struct TripleHash {
-  std::size_t operator()(const Triple& t) const noexcept {
-    std::size_t h = std::hash<NodeIndex>{}(t[0]);
-    h = h * 1000003U ^ std::hash<NodeIndex>{}(t[1]);
-    return h * 1000003U ^ std::hash<NodeIndex>{}(t[2]);
-  }
-};
-
 }  // namespace
 
 std::string MeshQualityReport::summary() const {
@@ -74,7 +66,7 @@ std::string MeshQualityReport::summary() const {
 MeshQualityReport assess_mesh_quality(const Mesh& mesh) {
   MeshQualityReport r;
   std::vector<double> volume(mesh.cell_count(), 0.0);
-  std::unordered_map<Triple, std::size_t, TripleHash> first_cell;
+  std::unordered_map<NodeTriple, std::size_t, NodeTripleHash> first_cell;
   first_cell.reserve(2 * mesh.cell_count());
   bool any_tet = false;
   for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
@@ -106,7 +98,7 @@ MeshQualityReport assess_mesh_quality(const Mesh& mesh) {
     constexpr std::array<std::array<std::size_t, 3>, 4> kFaces{
         {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
     for (const auto& f : kFaces) {
-      Triple key{cell[f[0]], cell[f[1]], cell[f[2]]};
+      NodeTriple key{cell[f[0]], cell[f[1]], cell[f[2]]};
       std::sort(key.begin(), key.end());
       const auto [it, inserted] = first_cell.emplace(key, c);
       if (!inserted) {

@@ -116,7 +116,7 @@ class BoxBuilder {
 
   // Kuhn's six tetrahedra: one per path of unit steps from corner 0 to corner 6 of the block.
   void add_kuhn_tetrahedra(const std::array<NodeIndex, 8>& c) {
-    // Block corner of each offset (dx, dy, dz) in hexahedron order.
+    // CellBlock corner of each offset (dx, dy, dz) in hexahedron order.
     const auto corner = [&](int dx, int dy, int dz) {
       static constexpr std::array<int, 4> kBottom{0, 1, 3, 2};  // (dx, dy) = 00, 10, 01, 11
       return c[static_cast<std::size_t>(kBottom[static_cast<std::size_t>(dx + 2 * dy)] + 4 * dz)];
@@ -207,13 +207,13 @@ class BoxBuilder {
   Mesh mesh_;
 };
 
-enum class Block { hexahedron, prisms, centre_split };
+enum class CellBlock { hexahedron, prisms, centre_split };
 
 // The mixed kind's layout (see box_mesh.hpp).
-Block mixed_block(int i, int j, int k) {
-  if (k == 0) return (i + j) % 2 == 0 ? Block::prisms : Block::hexahedron;
-  if (k == 1) return Block::centre_split;
-  return (i + j + k) % 2 == 0 ? Block::hexahedron : Block::centre_split;
+CellBlock mixed_block(int i, int j, int k) {
+  if (k == 0) return (i + j) % 2 == 0 ? CellBlock::prisms : CellBlock::hexahedron;
+  if (k == 1) return CellBlock::centre_split;
+  return (i + j + k) % 2 == 0 ? CellBlock::hexahedron : CellBlock::centre_split;
 }
 
 }  // namespace
@@ -275,10 +275,10 @@ Mesh make_box_mesh(const BoxMeshOptions& options) {
             builder.add_kuhn_tetrahedra(c);
             break;
           case BoxCells::mixed: {
-            const Block block = mixed_block(i, j, k);
-            if (block == Block::hexahedron) {
+            const CellBlock block = mixed_block(i, j, k);
+            if (block == CellBlock::hexahedron) {
               builder.add_hexahedron(c);
-            } else if (block == Block::prisms) {
+            } else if (block == CellBlock::prisms) {
               builder.add_prism_pair(c);
             } else {
               // Hexahedron face order: bottom, top, y-min, x-max, y-max, x-min.
@@ -291,7 +291,7 @@ Mesh make_box_mesh(const BoxMeshOptions& options) {
                 const int nk = k + kStep[f][2];
                 const bool outside =
                     ni < 0 || nj < 0 || nk < 0 || ni >= n[0] || nj >= n[1] || nk >= n[2];
-                triangulated[f] = outside || mixed_block(ni, nj, nk) == Block::prisms;
+                triangulated[f] = outside || mixed_block(ni, nj, nk) == CellBlock::prisms;
               }
               builder.add_centre_split(c, triangulated);
             }

@@ -12,7 +12,7 @@
 namespace vft::solver {
 namespace {
 
-constexpr int kWidth = state_width;
+constexpr int kSolverStateWidth = state_width;
 // A residual this many times the reference one is a runaway, not a transient: the first-to-
 // second-order switch and shock motion raise it by one or two orders at most.
 constexpr double kRunawayFactor = 1e5;
@@ -67,21 +67,23 @@ SteadySolver::SteadySolver(const DualMesh& mesh, const Gas& gas,
                                                          : IluPrecision::double_precision) {
   const auto n = static_cast<std::size_t>(mesh.node_count());
   const auto owned = static_cast<std::size_t>(mesh.owned_count);
-  u_.assign(n * kWidth, 0.0);
+  u_.assign(n * kSolverStateWidth, 0.0);
   u_good_ = u_;
-  r_.assign(owned * kWidth, 0.0);
-  du_.assign(n * kWidth, 0.0);
+  r_.assign(owned * kSolverStateWidth, 0.0);
+  du_.assign(n * kSolverStateWidth, 0.0);
   lambda_.assign(owned, 0.0);
   progress_.cfl = numerics.cfl_start;
   global_owned_ = parallel_.sum(static_cast<long long>(mesh.owned_count));
-  distributed_.exchange_halo = [this](std::span<double> v) { parallel_.exchange_halo(v, kWidth); };
+  distributed_.exchange_halo = [this](std::span<double> v) {
+    parallel_.exchange_halo(v, kSolverStateWidth);
+  };
   distributed_.global_sum = [this](double x) { return parallel_.sum(x); };
 }
 
 void SteadySolver::initialize_uniform(const Primitive& w) {
   const State s = to_conservative(w, gas_);
-  for (std::size_t i = 0; i < u_.size() / kWidth; ++i) {
-    std::copy(s.begin(), s.end(), u_.begin() + static_cast<std::ptrdiff_t>(i * kWidth));
+  for (std::size_t i = 0; i < u_.size() / kSolverStateWidth; ++i) {
+    std::copy(s.begin(), s.end(), u_.begin() + static_cast<std::ptrdiff_t>(i * kSolverStateWidth));
   }
   u_good_ = u_;
 }
@@ -107,9 +109,10 @@ void SteadySolver::set_observer(std::function<void(const IterationRecord&)> obse
 
 std::array<double, 5> SteadySolver::residual_norms() const {
   std::array<double, 5> local{};
-  for (std::size_t i = 0; i < r_.size(); ++i) local[i % kWidth] += r_[i] * r_[i];
+  for (std::size_t i = 0; i < r_.size(); ++i) local[i % kSolverStateWidth] += r_[i] * r_[i];
   std::array<double, 5> global{};
-  MPI_Allreduce(local.data(), global.data(), kWidth, MPI_DOUBLE, MPI_SUM, parallel_.comm);
+  MPI_Allreduce(local.data(), global.data(), kSolverStateWidth, MPI_DOUBLE, MPI_SUM,
+                parallel_.comm);
   for (auto& g : global) g = std::sqrt(g / static_cast<double>(std::max(1LL, global_owned_)));
   return global;
 }
@@ -117,15 +120,15 @@ std::array<double, 5> SteadySolver::residual_norms() const {
 bool SteadySolver::update_state(std::span<const double> du) {
   bool all_physical = true;
   for (LocalIndex i = 0; i < mesh_.owned_count; ++i) {
-    const auto base = static_cast<std::size_t>(i) * kWidth;
+    const auto base = static_cast<std::size_t>(i) * kSolverStateWidth;
     State old{};
-    std::copy_n(u_.begin() + static_cast<std::ptrdiff_t>(base), kWidth, old.begin());
+    std::copy_n(u_.begin() + static_cast<std::ptrdiff_t>(base), kSolverStateWidth, old.begin());
     const double rho0 = old[0], p0 = pressure(old, gas_);
     double omega = 1.0;
     State next{};
     bool ok = false;
     for (int attempt = 0; attempt < 6 && !ok; ++attempt, omega *= 0.5) {
-      for (int k = 0; k < kWidth; ++k) {
+      for (int k = 0; k < kSolverStateWidth; ++k) {
         next[static_cast<std::size_t>(k)] =
             old[static_cast<std::size_t>(k)] + omega * du[base + static_cast<std::size_t>(k)];
       }
@@ -148,7 +151,7 @@ void SteadySolver::diverged(const std::string& what) const {
   double worst = -1;
   LocalIndex at = 0;
   for (LocalIndex i = 0; i < mesh_.owned_count; ++i) {
-    const double v = r_[static_cast<std::size_t>(i) * kWidth];
+    const double v = r_[static_cast<std::size_t>(i) * kSolverStateWidth];
     const double m = std::isfinite(v) ? std::abs(v) : std::numeric_limits<double>::infinity();
     if (m > worst) {
       worst = m;
@@ -163,7 +166,7 @@ void SteadySolver::diverged(const std::string& what) const {
   std::string where = "no owned node";
   if (owner.rank == mine.rank && mesh_.owned_count > 0) {
     const auto& x = mesh_.coordinates[static_cast<std::size_t>(at)];
-    const auto base = static_cast<std::size_t>(at) * kWidth;
+    const auto base = static_cast<std::size_t>(at) * kSolverStateWidth;
     where = fmt::format(
         "largest density residual on rank {} at node {} (x = {:.4g}, {:.4g}, "
         "{:.4g}) with rho = {:.4g}, rho E = {:.4g}",
@@ -189,12 +192,12 @@ IterationRecord SteadySolver::iterate() {
                       it >= numerics_.first_order_iterations + numerics_.freeze_limiter_after;
   if (freeze) progress_.limiter_frozen = true;
 
-  parallel_.exchange_halo(u_, kWidth);
+  parallel_.exchange_halo(u_, kSolverStateWidth);
   residual_.residual(u_, r_, second_order, !progress_.limiter_frozen);
   if (time_term_) {
     const double a = time_term_->coefficient;
     for (std::size_t k = 0; k < r_.size(); ++k) {
-      r_[k] += mesh_.volumes[k / kWidth] * (a * u_[k] + time_term_->offset[k]);
+      r_[k] += mesh_.volumes[k / kSolverStateWidth] * (a * u_[k] + time_term_->offset[k]);
     }
   }
   auto norms = residual_norms();

@@ -1,7 +1,6 @@
 // The vft executable as a user meets it: `vft aircraft show` on the example and on bad files.
 // Bad input must give exactly one line naming file, line and key, and a non-zero exit.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -9,24 +8,11 @@
 #include <fstream>
 #include <string>
 
+#include "tests/cli/cli_test_support.hpp"
+
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-RunResult run_vft(const std::string& args) {
-  const std::string cmd = std::string(VFT_EXECUTABLE) + " " + args + " 2>&1";
-  RunResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using vft::testing::run_vft;
 
 int count_lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));

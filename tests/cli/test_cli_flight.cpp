@@ -1,7 +1,6 @@
 // `vft trim`, `vft linearize` and `vft sim` as a user runs them: results on success, one clear
 // line and a non-zero exit on failure or bad input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -9,25 +8,11 @@
 #include <fstream>
 #include <string>
 
+#include "tests/cli/cli_test_support.hpp"
+
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;
-};
-
-RunResult run_vft(const std::string& args, bool stderr_only = false) {
-  const std::string cmd =
-      std::string(VFT_EXECUTABLE) + " " + args + (stderr_only ? " 2>&1 >/dev/null" : " 2>&1");
-  RunResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using vft::testing::run_vft;
 
 std::filesystem::path temp_dir(const std::string& name) {
   auto p = std::filesystem::temp_directory_path() /

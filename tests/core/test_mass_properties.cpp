@@ -10,7 +10,7 @@ namespace vft {
 namespace {
 
 // All cases are sums of a few exact products: only round-off separates the results.
-constexpr testing::Tolerance kRoundOff{1e-12, 1e-9};
+constexpr testing::Tolerance kMassRoundOff{1e-12, 1e-9};
 
 MassProperties point_mass(double m, const Eigen::Vector3d& at) {
   MassProperties p;
@@ -38,9 +38,9 @@ TEST(MassProperties, TwoPointMassesByHand) {
   EXPECT_DOUBLE_EQ(total.mass_kg, 4);
   EXPECT_TRUE(total.cg_m.isZero());
   const auto c = total.components();
-  EXPECT_CLOSE(c.xx, 0.0, kRoundOff);
-  EXPECT_CLOSE(c.yy, 4.0, kRoundOff);
-  EXPECT_CLOSE(c.zz, 4.0, kRoundOff);
+  EXPECT_CLOSE(c.xx, 0.0, kMassRoundOff);
+  EXPECT_CLOSE(c.yy, 4.0, kMassRoundOff);
+  EXPECT_CLOSE(c.zz, 4.0, kMassRoundOff);
 }
 
 TEST(MassProperties, ProductOfInertiaSignFromOffsetMasses) {
@@ -48,11 +48,11 @@ TEST(MassProperties, ProductOfInertiaSignFromOffsetMasses) {
   // Ixx = sum (y^2 + z^2) m = 2, Izz = 2.
   const auto total = combine({point_mass(1, {1, 0, 1}), point_mass(1, {-1, 0, -1})});
   const auto c = total.components();
-  EXPECT_CLOSE(c.xz, 2.0, kRoundOff);
-  EXPECT_CLOSE(c.yy, 4.0, kRoundOff);
-  EXPECT_CLOSE(c.xx, 2.0, kRoundOff);
-  EXPECT_CLOSE(c.zz, 2.0, kRoundOff);
-  EXPECT_CLOSE(c.xy, 0.0, kRoundOff);
+  EXPECT_CLOSE(c.xz, 2.0, kMassRoundOff);
+  EXPECT_CLOSE(c.yy, 4.0, kMassRoundOff);
+  EXPECT_CLOSE(c.xx, 2.0, kMassRoundOff);
+  EXPECT_CLOSE(c.zz, 2.0, kMassRoundOff);
+  EXPECT_CLOSE(c.xy, 0.0, kMassRoundOff);
 }
 
 TEST(MassProperties, ParallelAxisAddsMd2) {
@@ -62,9 +62,9 @@ TEST(MassProperties, ParallelAxisAddsMd2) {
   body.cg_m = {3, 0, 0};
   body.inertia_kg_m2 = MassProperties::tensor({40, 50, 60, 0, 0, 0});
   const Eigen::Matrix3d j = inertia_about_point(body, Eigen::Vector3d::Zero());
-  EXPECT_CLOSE(j(0, 0), 40.0, kRoundOff);
-  EXPECT_CLOSE(j(1, 1), 950.0, kRoundOff);
-  EXPECT_CLOSE(j(2, 2), 960.0, kRoundOff);
+  EXPECT_CLOSE(j(0, 0), 40.0, kMassRoundOff);
+  EXPECT_CLOSE(j(1, 1), 950.0, kMassRoundOff);
+  EXPECT_CLOSE(j(2, 2), 960.0, kMassRoundOff);
 }
 
 TEST(MassProperties, CombinationIsOrderIndependentAndAssociative) {
@@ -74,19 +74,19 @@ TEST(MassProperties, CombinationIsOrderIndependentAndAssociative) {
   const MassProperties c = point_mass(3, {0, -1, -4});
   const auto abc = combine({a, b, c});
   const auto cab = combine({c, combine({a, b})});
-  EXPECT_CLOSE(abc.mass_kg, cab.mass_kg, kRoundOff);
-  for (int i = 0; i < 3; ++i) EXPECT_CLOSE(abc.cg_m(i), cab.cg_m(i), kRoundOff);
+  EXPECT_CLOSE(abc.mass_kg, cab.mass_kg, kMassRoundOff);
+  for (int i = 0; i < 3; ++i) EXPECT_CLOSE(abc.cg_m(i), cab.cg_m(i), kMassRoundOff);
   for (int i = 0; i < 9; ++i) {
-    EXPECT_CLOSE(abc.inertia_kg_m2(i), cab.inertia_kg_m2(i), kRoundOff);
+    EXPECT_CLOSE(abc.inertia_kg_m2(i), cab.inertia_kg_m2(i), kMassRoundOff);
   }
 }
 
 TEST(MassProperties, SolidCylinderFormulas) {
   // m = 12, L = 2, d = 1 (r = 0.5): Ixx = m r^2 / 2 = 1.5; Iyy = m (3 r^2 + L^2) / 12 = 4.75.
   const auto cyl = solid_cylinder_x(12, 2, 1, {0, 0, 0});
-  EXPECT_CLOSE(cyl.inertia_kg_m2(0, 0), 1.5, kRoundOff);
-  EXPECT_CLOSE(cyl.inertia_kg_m2(1, 1), 4.75, kRoundOff);
-  EXPECT_CLOSE(cyl.inertia_kg_m2(2, 2), 4.75, kRoundOff);
+  EXPECT_CLOSE(cyl.inertia_kg_m2(0, 0), 1.5, kMassRoundOff);
+  EXPECT_CLOSE(cyl.inertia_kg_m2(1, 1), 4.75, kMassRoundOff);
+  EXPECT_CLOSE(cyl.inertia_kg_m2(2, 2), 4.75, kMassRoundOff);
 }
 
 AircraftDefinition test_aircraft() {
@@ -129,16 +129,16 @@ TEST(Loadout, SymmetricTanksByHand) {
   const auto ac = test_aircraft();
   const auto m = loadout_mass_properties(ac, Loadout{"two", {{"L", "tank", 1}, {"R", "tank", 1}}});
   EXPECT_DOUBLE_EQ(m.mass_kg, 1200);
-  EXPECT_CLOSE(m.cg_m.z(), 1.0 / 12.0, kRoundOff);
-  EXPECT_CLOSE(m.cg_m.y(), 0.0, kRoundOff);
+  EXPECT_CLOSE(m.cg_m.z(), 1.0 / 12.0, kMassRoundOff);
+  EXPECT_CLOSE(m.cg_m.y(), 0.0, kMassRoundOff);
   const auto c = m.components();
-  EXPECT_CLOSE(c.xy, 0.0, kRoundOff);
-  EXPECT_CLOSE(c.yz, 0.0, kRoundOff);
+  EXPECT_CLOSE(c.xy, 0.0, kMassRoundOff);
+  EXPECT_CLOSE(c.yz, 0.0, kMassRoundOff);
   // Ixx by hand: basic 1000 + basic offset 1000*(1/12)^2 + per tank: own Ixx (100 * 0.0625 / 2 =
   // 3.125) + 100 * (2^2 + (0.5 - 1/12)^2).
   const double dz = 0.5 - 1.0 / 12.0;
   const double ixx = 1000 + 1000 * (1.0 / 144.0) + 2 * (3.125 + 100 * (4 + dz * dz));
-  EXPECT_CLOSE(c.xx, ixx, kRoundOff);
+  EXPECT_CLOSE(c.xx, ixx, kMassRoundOff);
 }
 
 TEST(Loadout, AsymmetricTankShiftsCgAndCreatesProducts) {
@@ -146,11 +146,11 @@ TEST(Loadout, AsymmetricTankShiftsCgAndCreatesProducts) {
   const auto m = loadout_mass_properties(ac, Loadout{"one", {{"R", "tank", 0.5}}});
   // 55 kg (10 empty + 45 fuel) at y = 2: cg y = 110 / 1055.
   EXPECT_DOUBLE_EQ(m.mass_kg, 1055);
-  EXPECT_CLOSE(m.cg_m.y(), 110.0 / 1055.0, kRoundOff);
+  EXPECT_CLOSE(m.cg_m.y(), 110.0 / 1055.0, kMassRoundOff);
   // Iyz = sum y z m about the cg: store at (y, z) = (2, 0.5) vs cg (110/1055, 27.5/1055).
   const double ycg = 110.0 / 1055.0, zcg = 27.5 / 1055.0;
   const double iyz = 55 * (2 - ycg) * (0.5 - zcg) + 1000 * (0 - ycg) * (0 - zcg);
-  EXPECT_CLOSE(m.components().yz, iyz, kRoundOff);
+  EXPECT_CLOSE(m.components().yz, iyz, kMassRoundOff);
 }
 
 TEST(Loadout, PylonMassCountsOnlyWithAStore) {

@@ -47,7 +47,7 @@ DavemlAeroMapping echo_mapping() {
 }
 
 // Unit conversions are a multiplication and a division by exact factors: round-off only.
-constexpr ::vft::testing::Tolerance kRoundOff{1e-13, 1e-15};
+constexpr ::vft::testing::Tolerance kAdapterRoundOff{1e-13, 1e-15};
 
 TEST(DavemlAeroAdapter, ConvertsUnitsAndPassesTheNonDimensionalRatesThrough) {
   const DavemlAeroModel aero(load_text(davefunc(kEcho)), echo_mapping());
@@ -64,18 +64,18 @@ TEST(DavemlAeroAdapter, ConvertsUnitsAndPassesTheNonDimensionalRatesThrough) {
   in.p_hat = 0.02;
   in.controls.elevator_rad = -0.05;
   const double V = 0.8 * standard_atmosphere(5000).speed_of_sound_m_s;
-  EXPECT_CLOSE(aero.representative_airspeed_m_s(in), V, kRoundOff);
+  EXPECT_CLOSE(aero.representative_airspeed_m_s(in), V, kAdapterRoundOff);
   const AeroCoefficients c = aero.evaluate(in);
-  EXPECT_CLOSE(c.CX, units::to_deg(0.1), kRoundOff);
-  EXPECT_CLOSE(c.CY, V / units::ft, kRoundOff);
-  EXPECT_CLOSE(c.CZ, 0.02, kRoundOff);  // p b / 2V: the p_hat the adapter was given
-  EXPECT_CLOSE(c.Cl, units::to_deg(-0.05), kRoundOff);
+  EXPECT_CLOSE(c.CX, units::to_deg(0.1), kAdapterRoundOff);
+  EXPECT_CLOSE(c.CY, V / units::ft, kAdapterRoundOff);
+  EXPECT_CLOSE(c.CZ, 0.02, kAdapterRoundOff);  // p b / 2V: the p_hat the adapter was given
+  EXPECT_CLOSE(c.Cl, units::to_deg(-0.05), kAdapterRoundOff);
   EXPECT_EQ(c.reference.span_m, ref.span_m);
 
   in.mach = 0;  // the fallback airspeed; p_hat still comes through
   EXPECT_EQ(aero.representative_airspeed_m_s(in), 100.0);
-  EXPECT_CLOSE(aero.evaluate(in).CZ, 0.02, kRoundOff);
-  EXPECT_CLOSE(aero.evaluate(in).CY, 100.0 / units::ft, kRoundOff);
+  EXPECT_CLOSE(aero.evaluate(in).CZ, 0.02, kAdapterRoundOff);
+  EXPECT_CLOSE(aero.evaluate(in).CY, 100.0 / units::ft, kAdapterRoundOff);
 }
 
 TEST(DavemlAeroAdapter, MappingNamesThatAreNotInTheModelAreErrors) {

@@ -19,7 +19,7 @@ namespace {
 using testing::davefunc;
 using testing::load_text;
 
-constexpr ::vft::testing::Tolerance kRoundOff{1e-14, 1e-15};
+constexpr ::vft::testing::Tolerance kMathmlRoundOff{1e-14, 1e-15};
 
 // A variable `id` computed by the MathML `expr` (the content of <math>).
 std::string calc(const std::string& id, const std::string& expr) {
@@ -156,7 +156,7 @@ TEST(DavemlMathMl, EveryOperatorMatchesItsFormula) {
       {"e", std::numbers::e},
   };
   ASSERT_EQ(expected.size(), exprs.size());
-  for (const auto& [id, x] : expected) EXPECT_CLOSE(v.at(id), x, kRoundOff) << id;
+  for (const auto& [id, x] : expected) EXPECT_CLOSE(v.at(id), x, kMathmlRoundOff) << id;
 }
 
 TEST(DavemlMathMl, PiecewiseAsNasaWritesItAndNested) {

@@ -14,7 +14,7 @@ namespace {
 using testing::davefunc;
 using testing::load_text;
 
-constexpr double kRoundOff = 1e-12;
+constexpr double kDavemlTableRoundOff = 1e-12;
 
 // y(x) on breakpoints 0, 1, 2 with values 0, 10, 40, the independentVarRef's attributes given.
 std::string table_1d(const std::string& ref_attributes) {
@@ -41,8 +41,8 @@ double eval1(const DavemlModel& m, double x) {
 
 TEST(DavemlTable1D, InterpolatesLinearlyInside) {
   const DavemlModel m = load_text(table_1d(""));
-  EXPECT_NEAR(eval1(m, 0.5), 5.0, kRoundOff);
-  EXPECT_NEAR(eval1(m, 1.5), 25.0, kRoundOff);
+  EXPECT_NEAR(eval1(m, 0.5), 5.0, kDavemlTableRoundOff);
+  EXPECT_NEAR(eval1(m, 1.5), 25.0, kDavemlTableRoundOff);
   EXPECT_EQ(eval1(m, 1.0), 10.0);
   EXPECT_EQ(eval1(m, 2.0), 40.0);
 }
@@ -58,17 +58,17 @@ TEST(DavemlTable1D, EachExtrapolateRule) {
                         Rule{R"(extrapolate="min")", -10, 40}, Rule{R"(extrapolate="max")", 0, 70},
                         Rule{R"(extrapolate="both")", -10, 70}}) {
     const DavemlModel m = load_text(table_1d(r.attribute));
-    EXPECT_NEAR(eval1(m, -1.0), r.below, kRoundOff) << r.attribute;
-    EXPECT_NEAR(eval1(m, 3.0), r.above, kRoundOff) << r.attribute;
-    EXPECT_NEAR(eval1(m, 0.5), 5.0, kRoundOff) << r.attribute;
+    EXPECT_NEAR(eval1(m, -1.0), r.below, kDavemlTableRoundOff) << r.attribute;
+    EXPECT_NEAR(eval1(m, 3.0), r.above, kDavemlTableRoundOff) << r.attribute;
+    EXPECT_NEAR(eval1(m, 0.5), 5.0, kDavemlTableRoundOff) << r.attribute;
   }
 }
 
 TEST(DavemlTable1D, MinAndMaxLimitTheInputBeforeLookupEvenWhenExtrapolating) {
   const DavemlModel m = load_text(table_1d(R"(min="0.25" max="1.5" extrapolate="both")"));
-  EXPECT_NEAR(eval1(m, -1.0), 2.5, kRoundOff);
-  EXPECT_NEAR(eval1(m, 3.0), 25.0, kRoundOff);
-  EXPECT_NEAR(eval1(m, 1.0), 10.0, kRoundOff);
+  EXPECT_NEAR(eval1(m, -1.0), 2.5, kDavemlTableRoundOff);
+  EXPECT_NEAR(eval1(m, 3.0), 25.0, kDavemlTableRoundOff);
+  EXPECT_NEAR(eval1(m, 1.0), 10.0, kDavemlTableRoundOff);
 }
 
 TEST(DavemlTable1D, DiscreteFloorAndCeiling) {
@@ -131,8 +131,8 @@ TEST(DavemlTable2D, BilinearInsideAndDataInRowMajorOrder) {
   EXPECT_EQ(eval2(m, 2.0, 10.0), 20.0);
   EXPECT_EQ(eval2(m, 2.0, 20.0), 40.0);
   EXPECT_EQ(eval2(m, 1.0, 20.0), 20.0);
-  EXPECT_NEAR(eval2(m, 1.5, 15.0), 22.5, kRoundOff);
-  EXPECT_NEAR(eval2(m, 0.25, 12.0), 3.0, kRoundOff);
+  EXPECT_NEAR(eval2(m, 1.5, 15.0), 22.5, kDavemlTableRoundOff);
+  EXPECT_NEAR(eval2(m, 0.25, 12.0), 3.0, kDavemlTableRoundOff);
 }
 
 TEST(DavemlTable2D, EachExtrapolateRulePerAxis) {
@@ -142,7 +142,7 @@ TEST(DavemlTable2D, EachExtrapolateRulePerAxis) {
     double x, y, expected;
   };
   // z = x y where an axis extrapolates; the end value of that axis where it holds.
-  for (const Case& c : {
+  for (const Case& tc : {
            Case{"neither", "neither", 3.0, 25.0, 40.0},
            Case{"neither", "neither", -1.0, 5.0, 0.0},
            Case{"max", "neither", 3.0, 25.0, 60.0},
@@ -155,18 +155,18 @@ TEST(DavemlTable2D, EachExtrapolateRulePerAxis) {
            Case{"both", "both", -1.0, 0.0, 0.0},
            Case{"both", "both", -1.0, 30.0, -30.0},
        }) {
-    const DavemlModel m = load_text(table_2d(std::string("extrapolate=\"") + c.x_rule + "\"",
-                                             std::string("extrapolate=\"") + c.y_rule + "\""));
-    EXPECT_NEAR(eval2(m, c.x, c.y), c.expected, kRoundOff)
-        << c.x_rule << "/" << c.y_rule << " at (" << c.x << ", " << c.y << ")";
+    const DavemlModel m = load_text(table_2d(std::string("extrapolate=\"") + tc.x_rule + "\"",
+                                             std::string("extrapolate=\"") + tc.y_rule + "\""));
+    EXPECT_NEAR(eval2(m, tc.x, tc.y), tc.expected, kDavemlTableRoundOff)
+        << tc.x_rule << "/" << tc.y_rule << " at (" << tc.x << ", " << tc.y << ")";
   }
 }
 
 TEST(DavemlTable2D, InterpolationChosenPerAxis) {
   // x by floor, y linear: z(1.7, 15) = z(1, 15) = 15.
   const DavemlModel m = load_text(table_2d(R"(interpolate="floor")", ""));
-  EXPECT_NEAR(eval2(m, 1.7, 15.0), 15.0, kRoundOff);
-  EXPECT_NEAR(eval2(m, 2.0, 12.5), 25.0, kRoundOff);
+  EXPECT_NEAR(eval2(m, 1.7, 15.0), 15.0, kDavemlTableRoundOff);
+  EXPECT_NEAR(eval2(m, 2.0, 12.5), 25.0, kDavemlTableRoundOff);
 }
 
 TEST(DavemlTable, SimpleFunctionFormWithIndependentVarPts) {
@@ -177,8 +177,8 @@ TEST(DavemlTable, SimpleFunctionFormWithIndependentVarPts) {
   <independentVarPts varID="x" extrapolate="both">-1, 1</independentVarPts>
   <dependentVarPts varID="y">3, 7</dependentVarPts>
 </function>)"));
-  EXPECT_NEAR(eval1(m, 0.0), 5.0, kRoundOff);
-  EXPECT_NEAR(eval1(m, 2.0), 9.0, kRoundOff);
+  EXPECT_NEAR(eval1(m, 0.0), 5.0, kDavemlTableRoundOff);
+  EXPECT_NEAR(eval1(m, 2.0), 9.0, kDavemlTableRoundOff);
 }
 
 TEST(DavemlTable, AMathMlCalculationFeedsATableAndReadsItsOutput) {
@@ -201,7 +201,7 @@ TEST(DavemlTable, AMathMlCalculationFeedsATableAndReadsItsOutput) {
   std::vector<double> values(m.variable_count());
   const std::vector<double> in = {2.0};
   m.evaluate(in, values);
-  EXPECT_NEAR(values[m.index_of("w")], 41.0, kRoundOff);
+  EXPECT_NEAR(values[m.index_of("w")], 41.0, kDavemlTableRoundOff);
   EXPECT_EQ(m.outputs(), std::vector<std::string>{"w"});
 }
 

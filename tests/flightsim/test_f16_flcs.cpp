@@ -19,7 +19,7 @@ namespace {
 using units::deg;
 
 std::filesystem::path gains_file() { return f16_data_dir() / "flcs" / "f16_flcs.toml"; }
-F16Flcs make_flcs() { return F16Flcs(F16FlcsGains::load(gains_file())); }
+F16Flcs book_flcs() { return F16Flcs(F16FlcsGains::load(gains_file())); }
 
 // Level flight at 10,000 ft, Mach 0.7: static pressure 69,682 Pa (USSA76), qbar = (gamma/2)
 // p M^2 = 23,900 Pa (499 psf), q/p = 0.343 (F3 = 0.996, F7 = 0.166, F8 = 0.5).
@@ -57,7 +57,7 @@ SurfaceCommands run(F16Flcs& flcs, const FlcsSensors& s, const PilotInputs& pilo
 }
 
 TEST(F16Flcs, CommandsStayAtTrimAfterInitialization) {
-  F16Flcs flcs = make_flcs();
+  F16Flcs flcs = book_flcs();
   const FlcsSensors s = cruise();
   const SurfaceCommands trim = trimmed_surfaces(s);
   const F16FlcsTrimResidual res = flcs.initialize_for_trim(s, trim);
@@ -79,7 +79,7 @@ TEST(F16Flcs, CommandsStayAtTrimAfterInitialization) {
 }
 
 TEST(F16Flcs, TrimResidualsNameWhatCannotBeMatched) {
-  F16Flcs flcs = make_flcs();
+  F16Flcs flcs = book_flcs();
   FlcsSensors s = cruise();
   SurfaceCommands trim = trimmed_surfaces(s);
   trim.aileron_rad = 1.0 * deg;   // roll has no integrator: the law commands 0.12 * p = 0
@@ -109,7 +109,7 @@ TEST(F16Flcs, TrimResidualsNameWhatCannotBeMatched) {
 }
 
 TEST(F16Flcs, AftStickGivesNoseUpElevatorTrend) {
-  F16Flcs flcs = make_flcs();
+  F16Flcs flcs = book_flcs();
   const FlcsSensors s = cruise();
   const SurfaceCommands trim = trimmed_surfaces(s);
   flcs.initialize_for_trim(s, trim);
@@ -128,7 +128,7 @@ TEST(F16Flcs, AftStickGivesNoseUpElevatorTrend) {
 }
 
 TEST(F16Flcs, RightRollStickGivesRightWingDownAileron) {
-  F16Flcs flcs = make_flcs();
+  F16Flcs flcs = book_flcs();
   const FlcsSensors s = cruise();
   flcs.initialize_for_trim(s, trimmed_surfaces(s));
   PilotInputs right;
@@ -149,7 +149,7 @@ TEST(F16Flcs, RollCommandShapingIsTheTustinImageOfTheContinuousLoop) {
   // (after the Lag(1/60) stick prefilter), to round-off.
   const double dt = 1.0 / 64;
   for (double stick : {0.7, -0.4}) {
-    F16Flcs flcs = make_flcs();
+    F16Flcs flcs = book_flcs();
     TustinFilter prefilter = TustinFilter::lag(1.0 / 60, dt);
     TustinFilter loop = TustinFilter::from_continuous({0, 1, 20}, {0.1, 9, 20}, dt);
     PilotInputs p;
@@ -166,7 +166,7 @@ TEST(F16Flcs, RollCommandShapingIsTheTustinImageOfTheContinuousLoop) {
 TEST(F16Flcs, FeedbackSignsDampTheMotion) {
   const FlcsSensors base = cruise();
   auto after = [&](FlcsSensors s) {
-    F16Flcs flcs = make_flcs();
+    F16Flcs flcs = book_flcs();
     flcs.initialize_for_trim(base, trimmed_surfaces(base));
     return run(flcs, s, PilotInputs{}, 0.25);
   };
@@ -183,7 +183,7 @@ TEST(F16Flcs, FeedbackSignsDampTheMotion) {
   s = base;
   s.ny_g = 0.2;  // side force to the right (beta < 0): rudder TE left, nose left, into the wind
   EXPECT_GT(after(s).rudder_rad, 0);
-  F16Flcs flcs = make_flcs();
+  F16Flcs flcs = book_flcs();
   flcs.initialize_for_trim(base, trimmed_surfaces(base));
   PilotInputs pedal;
   pedal.pedal = 1.0;  // right pedal: nose right, TE right (-)
@@ -194,7 +194,7 @@ TEST(F16Flcs, AriCoordinatesARightRollWithNoseRightRudder) {
   // q/p = 1.0: F7 = (1 - 0.187)/(1.129 - 0.187) = 0.863; alpha 5 deg: fade 0.5.
   FlcsSensors s = cruise(5.0);
   s.dynamic_pressure_Pa = s.static_pressure_Pa;
-  F16Flcs flcs = make_flcs();
+  F16Flcs flcs = book_flcs();
   flcs.initialize_for_trim(s, trimmed_surfaces(s));
   PilotInputs right;
   right.stick_roll = 0.2;
@@ -210,7 +210,7 @@ TEST(F16Flcs, AoaLimiterReducesTheCommandedG) {
   PilotInputs full_aft;
   full_aft.stick_pitch = 1.0;
   auto settled = [&](double alpha_deg) {
-    F16Flcs flcs = make_flcs();
+    F16Flcs flcs = book_flcs();
     run(flcs, cruise(alpha_deg), full_aft, 5.0);  // alpha lag (0.1 s) and g lag settled
     return flcs.signals();
   };
@@ -224,7 +224,7 @@ TEST(F16Flcs, AoaLimiterReducesTheCommandedG) {
   EXPECT_NEAR(settled(25.0).net_g_command_g, 8.0 - 4.6, 1e-9);
   // A nose-up pitch rate brings the limiter in earlier (0.7 F3 q_f anticipation).
   FlcsSensors s = cruise(19.5);
-  F16Flcs flcs = make_flcs();
+  F16Flcs flcs = book_flcs();
   run(flcs, s, full_aft, 5.0);
   s.q_rad_s = 20 * deg;
   run(flcs, s, full_aft, 0.2);
@@ -233,7 +233,7 @@ TEST(F16Flcs, AoaLimiterReducesTheCommandedG) {
 
 TEST(F16Flcs, LefFollowsItsScheduleWithinLimits) {
   for (double alpha : {-5.0, 0.0, 4.0, 8.0, 12.0, 20.0, 30.0}) {
-    F16Flcs flcs = make_flcs();
+    F16Flcs flcs = book_flcs();
     const FlcsSensors s = cruise(alpha);
     const SurfaceCommands u = run(flcs, s, PilotInputs{}, 5.0);  // LeadLag pole 7.25 rad/s
     EXPECT_NEAR(u.leading_edge_flap_rad / deg, lef_schedule_deg(s), 1e-9) << alpha;
@@ -241,7 +241,7 @@ TEST(F16Flcs, LefFollowsItsScheduleWithinLimits) {
     EXPECT_LE(u.leading_edge_flap_rad, 25.0 * deg + 1e-15);
   }
   // The lead (2s + 7.25)/(s + 7.25) doubles a fast alpha change at first.
-  F16Flcs flcs = make_flcs();
+  F16Flcs flcs = book_flcs();
   flcs.initialize_for_trim(cruise(4.0), trimmed_surfaces(cruise(4.0)));
   const double lef0 = flcs.update(cruise(4.0), {}).leading_edge_flap_rad / deg;
   const double lef1 = flcs.update(cruise(6.0), {}).leading_edge_flap_rad / deg;
@@ -249,7 +249,7 @@ TEST(F16Flcs, LefFollowsItsScheduleWithinLimits) {
 }
 
 TEST(F16Flcs, InternalStateRoundTrip) {
-  F16Flcs a = make_flcs();
+  F16Flcs a = book_flcs();
   EXPECT_EQ(F16Flcs::state_names().size(), static_cast<std::size_t>(F16Flcs::kStateSize));
   FlcsSensors s = cruise();
   auto excite = [&](int k, FlcsSensors& x, PilotInputs& p) {
@@ -271,7 +271,7 @@ TEST(F16Flcs, InternalStateRoundTrip) {
   const Eigen::VectorXd x = a.internal_state();
   ASSERT_EQ(x.size(), F16Flcs::kStateSize);
   EXPECT_GT(x.norm(), 0.0);
-  F16Flcs b = make_flcs();
+  F16Flcs b = book_flcs();
   b.set_internal_state(x);
   EXPECT_EQ(b.internal_state(), x);
   for (int k = 300; k < 400; ++k) {

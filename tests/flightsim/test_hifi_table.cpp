@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 using hifi_test::ScratchDir;
 
 // Sums of a few products of O(1) numbers: round-off only.
-constexpr testing::Tolerance kRoundOff{1e-13, 1e-14};
+constexpr testing::Tolerance kHifiTableRoundOff{1e-13, 1e-14};
 
 InputError read_error(const fs::path& file, std::size_t expected) {
   try {
@@ -42,7 +42,7 @@ TEST(HifiAxis, LocatesNodesAndCellsOnANonUniformAxis) {
   EXPECT_EQ(axis.locate(2.5).index, 2u);
   EXPECT_EQ(axis.locate(2.5).fraction, 0.5);
   EXPECT_EQ(axis.locate(20).index, 3u);
-  EXPECT_CLOSE(axis.locate(20).fraction, 0.6, kRoundOff);
+  EXPECT_CLOSE(axis.locate(20).fraction, 0.6, kHifiTableRoundOff);
   EXPECT_EQ(axis.locate(30).index, 3u);  // the last node ends the last cell
   EXPECT_EQ(axis.locate(30).fraction, 1.0);
 }
@@ -86,7 +86,7 @@ TEST(HifiTable, ReproducesNodesExactlyAndMultilinearFunctionsEverywhere) {
   for (const auto& p :
        {std::array{-12.5, 1.0, 3.0}, std::array{44.0, -29.0, -24.0}, std::array{0.3, 0.7, 17.0}}) {
     EXPECT_CLOSE(table.at(x.locate(p[0]), y.locate(p[1]), z.locate(p[2])), f(p[0], p[1], p[2]),
-                 kRoundOff);
+                 kHifiTableRoundOff);
   }
 }
 
@@ -95,9 +95,10 @@ TEST(HifiTable, CellCentreIsTheMeanOfItsCorners) {
   const HifiAxis y("Y", {0, 4});
   const std::vector<double> v{0.3, -1.7, 2.9, 5.0, 0.11, -0.4};  // x fastest
   const HifiTable table("T", {3, 2}, v);
-  EXPECT_CLOSE(table.at(x.locate(2.0), y.locate(2.0)), (-1.7 + 2.9 + 0.11 - 0.4) / 4, kRoundOff);
+  EXPECT_CLOSE(table.at(x.locate(2.0), y.locate(2.0)), (-1.7 + 2.9 + 0.11 - 0.4) / 4,
+               kHifiTableRoundOff);
   const HifiTable line("L", {3}, {0.3, -1.7, 2.9});
-  EXPECT_CLOSE(line.at(x.locate(0.5)), (0.3 - 1.7) / 2, kRoundOff);
+  EXPECT_CLOSE(line.at(x.locate(0.5)), (0.3 - 1.7) / 2, kHifiTableRoundOff);
   EXPECT_THROW(HifiTable("T", {3, 2}, {1.0, 2.0}), std::invalid_argument);
 }
 

@@ -23,7 +23,7 @@ using hifi_test::ScratchDir;
 
 // Angles make a deg -> rad -> deg round trip (an ulp or two) and the build-up adds a few O(1)
 // terms: round-off only.
-constexpr testing::Tolerance kRoundOff{1e-12, 1e-13};
+constexpr testing::Tolerance kHifiAeroRoundOff{1e-12, 1e-13};
 
 const HifiTp1538Aero& model() {
   static const HifiTp1538Aero m;
@@ -52,21 +52,21 @@ AeroInput input(double alpha_deg, double beta_deg, double dh_deg = 0, double lef
 }
 
 void expect_close(const AeroCoefficients& a, const AeroCoefficients& b) {
-  EXPECT_CLOSE(a.CX, b.CX, kRoundOff);
-  EXPECT_CLOSE(a.CY, b.CY, kRoundOff);
-  EXPECT_CLOSE(a.CZ, b.CZ, kRoundOff);
-  EXPECT_CLOSE(a.Cl, b.Cl, kRoundOff);
-  EXPECT_CLOSE(a.Cm, b.Cm, kRoundOff);
-  EXPECT_CLOSE(a.Cn, b.Cn, kRoundOff);
+  EXPECT_CLOSE(a.CX, b.CX, kHifiAeroRoundOff);
+  EXPECT_CLOSE(a.CY, b.CY, kHifiAeroRoundOff);
+  EXPECT_CLOSE(a.CZ, b.CZ, kHifiAeroRoundOff);
+  EXPECT_CLOSE(a.Cl, b.Cl, kHifiAeroRoundOff);
+  EXPECT_CLOSE(a.Cm, b.Cm, kHifiAeroRoundOff);
+  EXPECT_CLOSE(a.Cn, b.Cn, kHifiAeroRoundOff);
 }
 
 std::size_t at3(std::size_t i, std::size_t j, std::size_t k) { return i + 20 * (j + 19 * k); }
 
 TEST(HifiTp1538Aero, ReferenceGeometryIsTheF16sInSi) {
   const auto ref = model().reference();
-  EXPECT_CLOSE(ref.area_m2, 300 * 0.3048 * 0.3048, kRoundOff);
-  EXPECT_CLOSE(ref.span_m, 9.144, kRoundOff);
-  EXPECT_CLOSE(ref.chord_m, 11.32 * 0.3048, kRoundOff);
+  EXPECT_CLOSE(ref.area_m2, 300 * 0.3048 * 0.3048, kHifiAeroRoundOff);
+  EXPECT_CLOSE(ref.span_m, 9.144, kHifiAeroRoundOff);
+  EXPECT_CLOSE(ref.chord_m, 11.32 * 0.3048, kHifiAeroRoundOff);
   EXPECT_EQ(ref.moment_reference_m, Eigen::Vector3d::Zero());
   EXPECT_EQ(model().evaluate(input(5, 0)).reference.chord_m, ref.chord_m);
 }
@@ -87,15 +87,15 @@ TEST(HifiTp1538Aero, BasicTablesAtTheirNodesWithTheFlapDown) {
     for (std::size_t j = 0; j < 19; ++j) {
       for (std::size_t k = 0; k < 5; ++k) {
         const auto c = model().evaluate(input(A[i], B[j], H1[k], 25));
-        EXPECT_CLOSE(c.CX, cx[at3(i, j, k)], kRoundOff);
-        EXPECT_CLOSE(c.CZ, cz[at3(i, j, k)], kRoundOff);
-        EXPECT_CLOSE(c.Cm, cm[at3(i, j, k)] * eta[k] + dcm[i], kRoundOff);
-        EXPECT_CLOSE(c.CY, cy[at3(i, j, 0)], kRoundOff);
+        EXPECT_CLOSE(c.CX, cx[at3(i, j, k)], kHifiAeroRoundOff);
+        EXPECT_CLOSE(c.CZ, cz[at3(i, j, k)], kHifiAeroRoundOff);
+        EXPECT_CLOSE(c.Cm, cm[at3(i, j, k)] * eta[k] + dcm[i], kHifiAeroRoundOff);
+        EXPECT_CLOSE(c.CY, cy[at3(i, j, 0)], kHifiAeroRoundOff);
       }
       for (std::size_t k = 0; k < 3; ++k) {
         const auto c = model().evaluate(input(A[i], B[j], H2[k], 25));
-        EXPECT_CLOSE(c.Cn, cn[at3(i, j, k)] + dcnb[i] * B[j], kRoundOff);
-        EXPECT_CLOSE(c.Cl, cl[at3(i, j, k)] + dclb[i] * B[j], kRoundOff);
+        EXPECT_CLOSE(c.Cn, cn[at3(i, j, k)] + dcnb[i] * B[j], kHifiAeroRoundOff);
+        EXPECT_CLOSE(c.Cl, cl[at3(i, j, k)] + dclb[i] * B[j], kHifiAeroRoundOff);
       }
     }
   }
@@ -117,9 +117,9 @@ TEST(HifiTp1538Aero, CellCentresAreTheMeansOfTheCorners) {
       }
     }
   const auto c = model().evaluate(input(12.5, -1, 5, 25));
-  EXPECT_CLOSE(c.CX, cx_mean, kRoundOff);
-  EXPECT_CLOSE(c.Cm, cm_mean + (dcm[6] + dcm[7]) / 2, kRoundOff);
-  EXPECT_CLOSE(c.CY, cy_mean, kRoundOff);
+  EXPECT_CLOSE(c.CX, cx_mean, kHifiAeroRoundOff);
+  EXPECT_CLOSE(c.Cm, cm_mean + (dcm[6] + dcm[7]) / 2, kHifiAeroRoundOff);
+  EXPECT_CLOSE(c.CY, cy_mean, kHifiAeroRoundOff);
 }
 
 // The algebra of C + (C_lef - C(dh=0)) (1 - dlef/25): at dlef = 25 the increment vanishes (the
@@ -136,14 +136,14 @@ TEST(HifiTp1538Aero, WithTheFlapRetractedTheLefTablesTakeOver) {
     for (std::size_t j = 0; j < 19; ++j) {
       const std::size_t n = i + 14 * j;
       const auto c = model().evaluate(input(A[i], B[j], 0, 0));
-      EXPECT_CLOSE(c.CX, cx[n], kRoundOff);
-      EXPECT_CLOSE(c.CZ, cz[n], kRoundOff);
-      EXPECT_CLOSE(c.Cm, cm[n] + dcm[i], kRoundOff);
-      EXPECT_CLOSE(c.CY, cy[n], kRoundOff);
-      EXPECT_CLOSE(c.Cn, cn[n] + dcnb[i] * B[j], kRoundOff);
-      EXPECT_CLOSE(c.Cl, cl[n] + dclb[i] * B[j], kRoundOff);
+      EXPECT_CLOSE(c.CX, cx[n], kHifiAeroRoundOff);
+      EXPECT_CLOSE(c.CZ, cz[n], kHifiAeroRoundOff);
+      EXPECT_CLOSE(c.Cm, cm[n] + dcm[i], kHifiAeroRoundOff);
+      EXPECT_CLOSE(c.CY, cy[n], kHifiAeroRoundOff);
+      EXPECT_CLOSE(c.Cn, cn[n] + dcnb[i] * B[j], kHifiAeroRoundOff);
+      EXPECT_CLOSE(c.Cl, cl[n] + dclb[i] * B[j], kHifiAeroRoundOff);
       const auto half = model().evaluate(input(A[i], B[j], 0, 12.5));
-      EXPECT_CLOSE(half.CX, (cx[n] + cx_down[at3(i, j, 2)]) / 2, kRoundOff);
+      EXPECT_CLOSE(half.CX, (cx[n] + cx_down[at3(i, j, 2)]) / 2, kHifiAeroRoundOff);
     }
   }
 }
@@ -161,17 +161,17 @@ TEST(HifiTp1538Aero, AileronAndRudderIncrementsReproduceTheirTables) {
     for (std::size_t j = 0; j < 19; ++j) {
       const std::size_t n = at3(i, j, 0);
       const auto down = model().evaluate(input(A[i], B[j], 0, 25, 20));
-      EXPECT_CLOSE(down.CY, cy_a20[n], kRoundOff);
-      EXPECT_CLOSE(down.Cl, cl_a20[n] + dclb[i] * B[j], kRoundOff);
+      EXPECT_CLOSE(down.CY, cy_a20[n], kHifiAeroRoundOff);
+      EXPECT_CLOSE(down.Cl, cl_a20[n] + dclb[i] * B[j], kHifiAeroRoundOff);
       const auto up = model().evaluate(input(A[i], B[j], 0, 0, 20));  // flap retracted
-      EXPECT_CLOSE(up.CY, cy_a20_lef[i + 14 * j], kRoundOff);
-      EXPECT_CLOSE(up.Cn, cn_a20_lef[i + 14 * j] + dcnb[i] * B[j], kRoundOff);
+      EXPECT_CLOSE(up.CY, cy_a20_lef[i + 14 * j], kHifiAeroRoundOff);
+      EXPECT_CLOSE(up.Cn, cn_a20_lef[i + 14 * j] + dcnb[i] * B[j], kHifiAeroRoundOff);
       // Linear in the deflection: -20 deg gives the increment with the other sign.
       const auto left = model().evaluate(input(A[i], B[j], 0, 25, -20));
-      EXPECT_CLOSE(left.CY, 2 * cy[n] - cy_a20[n], kRoundOff);
+      EXPECT_CLOSE(left.CY, 2 * cy[n] - cy_a20[n], kHifiAeroRoundOff);
       const auto rudder = model().evaluate(input(A[i], B[j], 0, 25, 0, 30));
-      EXPECT_CLOSE(rudder.CY, cy_r30[n], kRoundOff);
-      EXPECT_CLOSE(rudder.Cn, cn_r30[n] + dcnb[i] * B[j], kRoundOff);
+      EXPECT_CLOSE(rudder.CY, cy_r30[n], kHifiAeroRoundOff);
+      EXPECT_CLOSE(rudder.Cn, cn_r30[n] + dcnb[i] * B[j], kHifiAeroRoundOff);
     }
   }
 }
@@ -189,11 +189,14 @@ TEST(HifiTp1538Aero, RateTermsAreTheDampingTablesTimesTheRates) {
     in.q_hat = 0.01;
     const auto pitching = model().evaluate(in);
     EXPECT_CLOSE(pitching.CX - still.CX,
-                 0.01 * rate("CX1120_ALPHA1_204.dat", "CX1420_ALPHA2_205.dat", i), kRoundOff);
+                 0.01 * rate("CX1120_ALPHA1_204.dat", "CX1420_ALPHA2_205.dat", i),
+                 kHifiAeroRoundOff);
     EXPECT_CLOSE(pitching.CZ - still.CZ,
-                 0.01 * rate("CZ1120_ALPHA1_304.dat", "CZ1420_ALPHA2_305.dat", i), kRoundOff);
+                 0.01 * rate("CZ1120_ALPHA1_304.dat", "CZ1420_ALPHA2_305.dat", i),
+                 kHifiAeroRoundOff);
     EXPECT_CLOSE(pitching.Cm - still.Cm,
-                 0.01 * rate("CM1120_ALPHA1_104.dat", "CM1420_ALPHA2_105.dat", i), kRoundOff);
+                 0.01 * rate("CM1120_ALPHA1_104.dat", "CM1420_ALPHA2_105.dat", i),
+                 kHifiAeroRoundOff);
     EXPECT_EQ(pitching.CY, still.CY);
     in = input(A[i], 3, 4, 10, 5, -7);
     in.p_hat = 0.02;
@@ -202,15 +205,15 @@ TEST(HifiTp1538Aero, RateTermsAreTheDampingTablesTimesTheRates) {
     EXPECT_CLOSE(rolling.CY - still.CY,
                  0.02 * rate("CY1220_ALPHA1_408.dat", "CY1520_ALPHA2_409.dat", i) -
                      0.03 * rate("CY1320_ALPHA1_406.dat", "CY1620_ALPHA2_407.dat", i),
-                 kRoundOff);
+                 kHifiAeroRoundOff);
     EXPECT_CLOSE(rolling.Cn - still.Cn,
                  0.02 * rate("CN1220_ALPHA1_508.dat", "CN1520_ALPHA2_509.dat", i) -
                      0.03 * rate("CN1320_ALPHA1_506.dat", "CN1620_ALPHA2_507.dat", i),
-                 kRoundOff);
+                 kHifiAeroRoundOff);
     EXPECT_CLOSE(rolling.Cl - still.Cl,
                  0.02 * rate("CL1220_ALPHA1_608.dat", "CL1520_ALPHA2_609.dat", i) -
                      0.03 * rate("CL1320_ALPHA1_606.dat", "CL1620_ALPHA2_607.dat", i),
-                 kRoundOff);
+                 kHifiAeroRoundOff);
     EXPECT_EQ(rolling.CZ, still.CZ);
   }
 }

@@ -93,29 +93,29 @@ TEST_F(StevensLewisThrust, TableNodesGiveTheTablesInNewtons) {
 }
 
 TEST_F(StevensLewisThrust, BlendsLinearlyInPowerAndBilinearlyBetweenNodes) {
-  constexpr testing::Tolerance kRoundOff{1e-13, 1e-9};
+  constexpr testing::Tolerance kEngineRoundOff{1e-13, 1e-9};
   const double idle = node(engine_.idle_lbf(), 2, 1), mil = node(engine_.mil_lbf(), 2, 1);
   const double max = node(engine_.max_lbf(), 2, 1);
-  EXPECT_CLOSE(engine_.thrust_lbf(25.0, 0.4, 10000.0), 0.5 * (idle + mil), kRoundOff);
-  EXPECT_CLOSE(engine_.thrust_lbf(75.0, 0.4, 10000.0), 0.5 * (mil + max), kRoundOff);
+  EXPECT_CLOSE(engine_.thrust_lbf(25.0, 0.4, 10000.0), 0.5 * (idle + mil), kEngineRoundOff);
+  EXPECT_CLOSE(engine_.thrust_lbf(75.0, 0.4, 10000.0), 0.5 * (mil + max), kEngineRoundOff);
   // Centre of the cell Mach 0.4..0.6, 10,000..20,000 ft at military power.
   const double centre = 0.25 * (node(engine_.mil_lbf(), 2, 1) + node(engine_.mil_lbf(), 3, 1) +
                                 node(engine_.mil_lbf(), 2, 2) + node(engine_.mil_lbf(), 3, 2));
-  EXPECT_CLOSE(engine_.thrust_lbf(50.0, 0.5, 15000.0), centre, kRoundOff);
+  EXPECT_CLOSE(engine_.thrust_lbf(50.0, 0.5, 15000.0), centre, kEngineRoundOff);
 }
 
 TEST_F(StevensLewisThrust, ExtrapolatesLikeTheBook) {
-  constexpr testing::Tolerance kRoundOff{1e-13, 1e-9};
+  constexpr testing::Tolerance kEngineRoundOff{1e-13, 1e-9};
   // Mach 1.2 at sea level, military: M = 6 clamped to 4, DM = 2 -> A(4) + 2 (A(5) - A(4)).
   EXPECT_CLOSE(engine_.thrust_lbf(50.0, 1.2, 0.0),
-               2 * node(engine_.mil_lbf(), 5, 0) - node(engine_.mil_lbf(), 4, 0), kRoundOff);
+               2 * node(engine_.mil_lbf(), 5, 0) - node(engine_.mil_lbf(), 4, 0), kEngineRoundOff);
   // 60,000 ft, Mach 0, max: I = 6 clamped to 4, DH = 2.
   EXPECT_CLOSE(engine_.thrust_lbf(100.0, 0.0, 60000.0),
-               2 * node(engine_.max_lbf(), 0, 5) - node(engine_.max_lbf(), 0, 4), kRoundOff);
+               2 * node(engine_.max_lbf(), 0, 5) - node(engine_.max_lbf(), 0, 4), kEngineRoundOff);
   // -5,000 ft (the book's own arithmetic, I = INT(-0.5) = 0, DH = -0.5).
   EXPECT_CLOSE(engine_.thrust_lbf(0.0, 0.0, -5000.0),
                1.5 * node(engine_.idle_lbf(), 0, 0) - 0.5 * node(engine_.idle_lbf(), 0, 1),
-               kRoundOff);
+               kEngineRoundOff);
 }
 
 TEST_F(StevensLewisThrust, AngularMomentumIs160SlugFt2PerSecond) {

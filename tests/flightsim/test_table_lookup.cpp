@@ -93,16 +93,17 @@ std::array<double, 12 * 5> bilinear_table() {
 TEST(BookTableLookup, TwoDimensionalInterpolationAndExtrapolationAreBilinear) {
   const auto t = bilinear_table();
   // Round-off of a few table-sized operations (values ~1, extrapolated up to 2 cells).
-  constexpr testing::Tolerance kRoundOff{1e-14, 1e-14};
+  constexpr testing::Tolerance kLookupRoundOff{1e-14, 1e-14};
   for (double x : {-17.0, -10.0, -7.5, -3.0, 0.0, 2.5, 12.0, 33.3, 45.0, 52.0}) {
     for (double y : {-31.0, -24.0, -6.0, 0.0, 5.0, 24.0, 29.0}) {
       const BookPoint r = locate(kAlpha, x);
       const BookPoint c = locate(kElevator, y);
-      EXPECT_CLOSE(interpolate(t.data(), 5, r, c), bilinear(x, y), kRoundOff) << x << ", " << y;
+      EXPECT_CLOSE(interpolate(t.data(), 5, r, c), bilinear(x, y), kLookupRoundOff)
+          << x << ", " << y;
       const ValueAndSlopes v = interpolate_with_slopes(t.data(), 5, r, c);
       EXPECT_EQ(v.value, interpolate(t.data(), 5, r, c));
-      EXPECT_CLOSE(v.d_row, 0.02 + 0.001 * y, kRoundOff);
-      EXPECT_CLOSE(v.d_col, -0.03 + 0.001 * x, kRoundOff);
+      EXPECT_CLOSE(v.d_row, 0.02 + 0.001 * y, kLookupRoundOff);
+      EXPECT_CLOSE(v.d_col, -0.03 + 0.001 * x, kLookupRoundOff);
     }
   }
 }
@@ -160,12 +161,12 @@ TEST(BookTableLookup, ThrustFormUsesTheLowerNodeAndExtrapolates) {
   for (int r = 0; r < 6; ++r) {
     for (int c = 0; c < 6; ++c) t[r * 6 + c] = f(kMach.breakpoint(r), kAltitude.breakpoint(c));
   }
-  constexpr testing::Tolerance kRoundOff{1e-13, 1e-10};
+  constexpr testing::Tolerance kLookupRoundOff{1e-13, 1e-10};
   for (double m : {0.0, 0.33, 0.8, 1.0, 1.3}) {
     for (double h : {-3000.0, 0.0, 23507.0, 50000.0, 57000.0}) {
       EXPECT_CLOSE(
           interpolate_lower(t.data(), 6, locate_lower(kMach, m), locate_lower(kAltitude, h)),
-          f(m, h), kRoundOff)
+          f(m, h), kLookupRoundOff)
           << m << ", " << h;
     }
   }

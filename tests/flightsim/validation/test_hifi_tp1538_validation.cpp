@@ -26,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // The reference values are the tables' printed digits, reproduced up to round-off.
-constexpr testing::Tolerance kRoundOff{1e-12, 1e-13};
+constexpr testing::Tolerance kHifiValidationRoundOff{1e-12, 1e-13};
 
 const HifiTp1538Aero& model() {
   static const HifiTp1538Aero m;
@@ -64,7 +64,7 @@ TEST(HifiTp1538Validation, PitchingMomentMatchesThePublicTranscriptionAtDhMinus1
                         {15, -6, 0.067, 7}};
   for (const auto& s : spots) {
     EXPECT_CLOSE(model().evaluate(input(s.alpha, s.beta, -10, 25)).Cm,
-                 s.value + brett("CM9999_ALPHA1_brett.dat", s.alpha_index), kRoundOff)
+                 s.value + brett("CM9999_ALPHA1_brett.dat", s.alpha_index), kHifiValidationRoundOff)
         << s.alpha << " " << s.beta;
   }
 }
@@ -77,7 +77,8 @@ TEST(HifiTp1538Validation, YawingMomentMatchesThePublicTranscriptionAtDhPlus25) 
                         {0, 30, 0.093, 4},
                         {-20, -30, -0.0479, 0}};
   for (const auto& s : spots) {
-    EXPECT_CLOSE(model().evaluate(input(s.alpha, s.beta, 25, 25)).Cn, s.value, kRoundOff)
+    EXPECT_CLOSE(model().evaluate(input(s.alpha, s.beta, 25, 25)).Cn, s.value,
+                 kHifiValidationRoundOff)
         << s.alpha << " " << s.beta;
   }
 }
@@ -87,7 +88,8 @@ TEST(HifiTp1538Validation, FlapRetractedNormalForceMatchesThePublicLefTranscript
   const Spot spots[] = {
       {15, -6, -1.1144, 7}, {45, 30, -1.76, 13}, {-20, -30, 1.183, 0}, {0, 0, -0.1, 4}};
   for (const auto& s : spots) {
-    EXPECT_CLOSE(model().evaluate(input(s.alpha, s.beta, 0, 0)).CZ, s.value, kRoundOff)
+    EXPECT_CLOSE(model().evaluate(input(s.alpha, s.beta, 0, 0)).CZ, s.value,
+                 kHifiValidationRoundOff)
         << s.alpha << " " << s.beta;
   }
 }

@@ -25,8 +25,8 @@ namespace {
 
 using T = StevensLewisAeroTables;
 
-AeroInput input(double alpha_deg, double beta_deg = 0, double el_deg = 0, double ail_deg = 0,
-                double rdr_deg = 0) {
+AeroInput sl_input(double alpha_deg, double beta_deg = 0, double el_deg = 0, double ail_deg = 0,
+                   double rdr_deg = 0) {
   AeroInput in;
   in.alpha_rad = units::to_rad(alpha_deg);
   in.beta_rad = units::to_rad(beta_deg);
@@ -43,23 +43,23 @@ constexpr testing::Tolerance kBook{0, 1e-14};
 TEST(StevensLewisBookTables, AeroSpotValuesAreTheBooks) {
   const StevensLewisAero m;
   // CX(alpha, el) corners and an interior cell.
-  EXPECT_CLOSE(m.evaluate(input(-10, 0, -24)).CX, -0.099, kBook);
-  EXPECT_CLOSE(m.evaluate(input(45, 0, 24)).CX, 0.040, kBook);
-  EXPECT_CLOSE(m.evaluate(input(20, 0, 0)).CX, 0.128, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(-10, 0, -24)).CX, -0.099, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(45, 0, 24)).CX, 0.040, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(20, 0, 0)).CX, 0.128, kBook);
   // CM about 0.35 cbar.
-  EXPECT_CLOSE(m.evaluate(input(0, 0, 0)).Cm, -0.009, kBook);
-  EXPECT_CLOSE(m.evaluate(input(45, 0, -24)).Cm, 0.192, kBook);
-  EXPECT_CLOSE(m.evaluate(input(30, 0, 12)).Cm, -0.087, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(0, 0, 0)).Cm, -0.009, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(45, 0, -24)).Cm, 0.192, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(30, 0, 12)).Cm, -0.087, kBook);
   // CZ = CZ0 at beta = el = 0.
-  EXPECT_CLOSE(m.evaluate(input(-10)).CZ, 0.770, kBook);
-  EXPECT_CLOSE(m.evaluate(input(20)).CZ, -1.366, kBook);
-  EXPECT_CLOSE(m.evaluate(input(45)).CZ, -2.229, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(-10)).CZ, 0.770, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(20)).CZ, -1.366, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(45)).CZ, -2.229, kBook);
   // CL, CN (odd in beta); CL at alpha 20 has the 3rd edition's values.
-  EXPECT_CLOSE(m.evaluate(input(20, 30)).Cl, -0.074, kBook);
-  EXPECT_CLOSE(m.evaluate(input(15, -5)).Cl, 0.019, kBook);
-  EXPECT_CLOSE(m.evaluate(input(-10, 30)).Cl, 0.009, kBook);
-  EXPECT_CLOSE(m.evaluate(input(45, 15)).Cn, -0.073, kBook);
-  EXPECT_CLOSE(m.evaluate(input(0, -30)).Cn, -0.106, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(20, 30)).Cl, -0.074, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(15, -5)).Cl, 0.019, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(-10, 30)).Cl, 0.009, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(45, 15)).Cn, -0.073, kBook);
+  EXPECT_CLOSE(m.evaluate(sl_input(0, -30)).Cn, -0.106, kBook);
   // Control increments at unit deflections (ail 20 deg, rdr 30 deg).
   const auto dCl = [&](AeroInput with, AeroInput without) {
     return m.evaluate(with).Cl - m.evaluate(without).Cl;
@@ -67,18 +67,18 @@ TEST(StevensLewisBookTables, AeroSpotValuesAreTheBooks) {
   const auto dCn = [&](AeroInput with, AeroInput without) {
     return m.evaluate(with).Cn - m.evaluate(without).Cn;
   };
-  EXPECT_CLOSE(dCl(input(20, 30, 0, 20), input(20, 30)), -0.003, kBook);         // DLDA
-  EXPECT_CLOSE(dCl(input(30, -10, 0, 0, 30), input(30, -10)), -0.002, kBook);    // DLDR
-  EXPECT_CLOSE(dCn(input(35, -20, 0, 20), input(35, -20)), 0.015, kBook);        // DNDA
-  EXPECT_CLOSE(dCn(input(-10, -30, 0, 0, 30), input(-10, -30)), -0.018, kBook);  // DNDR
+  EXPECT_CLOSE(dCl(sl_input(20, 30, 0, 20), sl_input(20, 30)), -0.003, kBook);         // DLDA
+  EXPECT_CLOSE(dCl(sl_input(30, -10, 0, 0, 30), sl_input(30, -10)), -0.002, kBook);    // DLDR
+  EXPECT_CLOSE(dCn(sl_input(35, -20, 0, 20), sl_input(35, -20)), 0.015, kBook);        // DNDA
+  EXPECT_CLOSE(dCn(sl_input(-10, -30, 0, 0, 30), sl_input(-10, -30)), -0.018, kBook);  // DNDR
   // Damping at unit non-dimensional rate.
-  AeroInput in = input(45);
+  AeroInput in = sl_input(45);
   in.p_hat = 1;
   EXPECT_CLOSE(m.evaluate(in).CY, -2.27, kBook);  // CYp(45), as printed
-  in = input(-5);
+  in = sl_input(-5);
   in.q_hat = 1;
-  EXPECT_CLOSE(m.evaluate(in).Cm - m.evaluate(input(-5)).Cm, -0.540, kBook);  // Cmq(-5)
-  in = input(35);
+  EXPECT_CLOSE(m.evaluate(in).Cm - m.evaluate(sl_input(-5)).Cm, -0.540, kBook);  // Cmq(-5)
+  in = sl_input(35);
   in.r_hat = 1;
   EXPECT_CLOSE(m.evaluate(in).Cl, 0.100, kBook);  // Clr(35)
 }
@@ -165,20 +165,21 @@ TEST(StevensLewisTableListings, DavemlAeroTablesDifferExactlyWhereTheVariantFile
 TEST(StevensLewisTableListings, DavemlModelDiffersByTheListedCellsAtThoseNodes) {
   const StevensLewisAero book, dml(StevensLewisTables::daveml_morelli);
   // CL at alpha 20, |beta| 10: -0.040 (3rd ed.) vs -0.045 (DAVE-ML); odd in beta for both.
-  EXPECT_CLOSE(book.evaluate(input(20, 10)).Cl, -0.040, kBook);
-  EXPECT_CLOSE(dml.evaluate(input(20, -10)).Cl, 0.045, kBook);
+  EXPECT_CLOSE(book.evaluate(sl_input(20, 10)).Cl, -0.040, kBook);
+  EXPECT_CLOSE(dml.evaluate(sl_input(20, -10)).Cl, 0.045, kBook);
   // CYp(45): -2.27 printed, -0.227 corrected; Cmq(-5): -0.540 printed, -5.40 corrected.
-  AeroInput in = input(45);
+  AeroInput in = sl_input(45);
   in.p_hat = 1;
   EXPECT_CLOSE(dml.evaluate(in).CY, -0.227, kBook);
-  in = input(-5);
+  in = sl_input(-5);
   in.q_hat = 1;
-  EXPECT_CLOSE(dml.evaluate(in).Cm - dml.evaluate(input(-5)).Cm, -5.40, kBook);
+  EXPECT_CLOSE(dml.evaluate(in).Cm - dml.evaluate(sl_input(-5)).Cm, -5.40, kBook);
   // DLDR(30, -10): -0.002 vs 0.
-  EXPECT_CLOSE(dml.evaluate(input(30, -10, 0, 0, 30)).Cl - dml.evaluate(input(30, -10)).Cl, 0.0,
-               kBook);
+  EXPECT_CLOSE(dml.evaluate(sl_input(30, -10, 0, 0, 30)).Cl - dml.evaluate(sl_input(30, -10)).Cl,
+               0.0, kBook);
   // A node listed nowhere is the same in both.
-  EXPECT_EQ(book.evaluate(input(10, 10, 12, 5, 5)).Cl, dml.evaluate(input(10, 10, 12, 5, 5)).Cl);
+  EXPECT_EQ(book.evaluate(sl_input(10, 10, 12, 5, 5)).Cl,
+            dml.evaluate(sl_input(10, 10, 12, 5, 5)).Cl);
 }
 
 TEST(StevensLewisTableListings, ThrustListingsDifferExactlyWhereTheVariantFileSays) {

@@ -16,7 +16,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::filesystem::path kIges =
+const std::filesystem::path kM6Iges =
     std::filesystem::path(VFT_SOURCE_DIR) / "data/meshes/onera_m6/geom_oneram6.IGS";
 
 std::string refusal(const CadMeshOptions& options) {
@@ -42,20 +42,20 @@ TEST(CadMeshRefusals, NotStepOrIges) {
 }
 
 TEST(CadMeshRefusals, FarFieldCloserThanTwentyReferenceLengths) {
-  CadMeshOptions o = onera_m6_options(MeshLevel::coarse, kIges);
+  CadMeshOptions o = onera_m6_options(MeshLevel::coarse, kM6Iges);
   o.farfield_radius_factor = 13.6;  // the far field the IGES file itself carries
   EXPECT_THAT(refusal(o), HasSubstr("far-field radius of 13.6 reference lengths; at least 20"));
 }
 
 TEST(CadMeshRefusals, MarkerMapNamingAFaceTheFileDoesNotHave) {
-  CadMeshOptions o = onera_m6_options(MeshLevel::coarse, kIges);
+  CadMeshOptions o = onera_m6_options(MeshLevel::coarse, kM6Iges);
   o.marker_by_face = {{5, "wing_upper"}, {12, "flap"}};
   EXPECT_THAT(refusal(o), HasSubstr("the marker map names face 12 (marker 'flap'); the file has "
                                     "faces 1 to 7"));
 }
 
 TEST(CadMeshRefusals, FacesThatDoNotSewAreNamed) {
-  CadMeshOptions o = onera_m6_options(MeshLevel::coarse, kIges);
+  CadMeshOptions o = onera_m6_options(MeshLevel::coarse, kM6Iges);
   // The tip caps stand 0.01 mm off the wing: 1e-9 m does not close them.
   o.sew_tolerance_m = 1e-9;
   EXPECT_THAT(refusal(o), HasSubstr("the faces do not close into a body"));

@@ -18,7 +18,7 @@ using vft::testing::Tolerance;
 
 // The sum of cell volumes telescopes to the volume of the (planar, unjittered) boundary: only
 // round-off remains, a few ulps per cell, here ~1e-16 relative times a few hundred cells.
-constexpr Tolerance kRoundOff{1e-13, 0.0};
+constexpr Tolerance kBoxRoundOff{1e-13, 0.0};
 
 std::map<CellType, std::size_t> count_types(const Mesh& mesh) {
   std::map<CellType, std::size_t> counts;
@@ -69,7 +69,7 @@ TEST_P(BoxMeshKinds, FillsTheBoxWithPositiveConformingCells) {
       EXPECT_EQ(mesh.dimension, 3);
       EXPECT_GE(mesh.node_count(), 6U * 5U * 4U);
       const double box = 2.5 * 0.75 * 0.3;
-      EXPECT_CLOSE(testing::total_volume(mesh), box, kRoundOff);
+      EXPECT_CLOSE(testing::total_volume(mesh), box, kBoxRoundOff);
       // At jitter 0.3 the smallest cell keeps a good part of its volume; at least 1 % of the
       // smallest unjittered cell (the centre-split tetrahedra: 1 / 24 of a block) is far from 0.
       const double block = box / 60.0;
@@ -211,7 +211,7 @@ TEST_P(RectangleMeshKinds, FillsTheRectangleWithPositiveConformingCells) {
     SCOPED_TRACE(mesh.source);
     EXPECT_EQ(mesh.dimension, 2);
     for (const auto& p : mesh.nodes) EXPECT_EQ(p[2], 0.0);
-    EXPECT_CLOSE(testing::total_volume(mesh), 1.5, kRoundOff);
+    EXPECT_CLOSE(testing::total_volume(mesh), 1.5, kBoxRoundOff);
     EXPECT_GT(testing::smallest_volume(mesh), 0.0);
     EXPECT_TRUE(testing::IsConforming(mesh));
     ASSERT_EQ(mesh.markers.size(), 4U);

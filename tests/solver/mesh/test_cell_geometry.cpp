@@ -161,7 +161,7 @@ TEST(CellGeometry, WarpedHexahedronVolumeMatchesItsTetrahedraSplitAtFaceCentres)
   }
   // Two evaluations of the same sum from different points: equal to round-off (1e-15).
   EXPECT_CLOSE(cell_volume(CellType::hexahedron, corners), six_volume / 6.0,
-               (testing::Tolerance{1e-14, 1e-15}));
+               (::vft::testing::Tolerance{1e-14, 1e-15}));
   // Only the top face warps (the sides through the raised corner stay planar at x = 1, y = 1).
   // The piecewise-linear top over its four triangles encloses sum(area * mean height) =
   // (2 * (1 + 1 + 1.125) / 3 + 2 * (1 + 1.5 + 1.125) / 3) / 4 = 1.125, the same as the bilinear

@@ -98,9 +98,9 @@ TEST(Partition, RejectsImpossiblePartCounts) {
                std::invalid_argument);
 }
 
-class Distributed : public ::testing::TestWithParam<int> {};  // the root rank, 0 or the last
+class DistributedMesh : public ::testing::TestWithParam<int> {};  // the root rank, 0 or the last
 
-TEST_P(Distributed, EveryNodeIsOwnedOnceAndTheDualAddsUpToTheSerialOne) {
+TEST_P(DistributedMesh, EveryNodeIsOwnedOnceAndTheDualAddsUpToTheSerialOne) {
   const int size = size_of(MPI_COMM_WORLD);
   const int root = GetParam() == 0 ? 0 : size - 1;
   for (const Mesh& global : {mixed_box(), mixed_rectangle()}) {
@@ -199,7 +199,7 @@ TEST_P(Distributed, EveryNodeIsOwnedOnceAndTheDualAddsUpToTheSerialOne) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Roots, Distributed, ::testing::Values(0, 1),
+INSTANTIATE_TEST_SUITE_P(Roots, DistributedMesh, ::testing::Values(0, 1),
                          [](const auto& test) { return test.param == 0 ? "first" : "last"; });
 
 // One rank: the local mesh is the global one, so the dual is the serial dual bit for bit.

@@ -7,6 +7,7 @@
 #include "solver/physics/flux.hpp"
 #include "solver/physics/gas.hpp"
 #include "tests/solver/physics/physics_test_states.hpp"
+#include "tests/solver/physics/state_expectations.hpp"
 
 namespace vft::solver {
 namespace {
@@ -16,13 +17,6 @@ constexpr BoundaryKind all_kinds[] = {
     BoundaryKind::farfield,          BoundaryKind::subsonic_inflow,
     BoundaryKind::subsonic_outflow,  BoundaryKind::supersonic_inflow,
     BoundaryKind::supersonic_outflow};
-
-void expect_states_close(const State& a, const State& b, const State& scale, double rel,
-                         const char* what) {
-  for (int k = 0; k < 5; ++k) {
-    EXPECT_NEAR(a[k], b[k], rel * scale[k]) << what << ", component " << k;
-  }
-}
 
 // The size of the Riemann invariants of the states below (|u.n| + 2c/(gamma-1) ~ 2000 m/s), for
 // round-off tolerances.

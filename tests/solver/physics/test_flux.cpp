@@ -7,6 +7,7 @@
 #include "solver/physics/flux.hpp"
 #include "solver/physics/gas.hpp"
 #include "tests/solver/physics/physics_test_states.hpp"
+#include "tests/solver/physics/state_expectations.hpp"
 
 namespace vft::solver {
 namespace {
@@ -14,14 +15,6 @@ namespace {
 constexpr FluxScheme schemes[] = {FluxScheme::roe, FluxScheme::hllc};
 
 Vector3 negate(const Vector3& n) { return {-n[0], -n[1], -n[2]}; }
-
-// |a - b| <= rel * scale, component by component.
-void expect_states_close(const State& a, const State& b, const State& scale, double rel,
-                         const char* what) {
-  for (int k = 0; k < 5; ++k) {
-    EXPECT_NEAR(a[k], b[k], rel * scale[k]) << what << ", component " << k;
-  }
-}
 
 // Downstream state of a normal shock (Rankine-Hugoniot) in the shock's frame, for a flow
 // along +x with Mach m1 > 1, plus a tangential velocity that crosses the shock unchanged.
