@@ -31,20 +31,26 @@ struct ScreenOptions {
   std::string out = "screening-output";
   unsigned jobs = 0;
   std::size_t strip_charts = 4;
+  std::size_t max_loadouts = 0;  // 0: all
   bool no_html = false;
 };
 
 scr::ScreeningModels load_models(const scr::ScreeningSpec& spec) {
   if (!spec.surrogate_file) return scr::table_models(spec);
   scr::ScreeningModels m;
-  m.clean_aero = std::make_shared<const surrogate::SurrogateAeroModel>(
-      surrogate::read_model_file(*spec.surrogate_file));
+  // Either family of model file (B-spline or Gaussian process), as a core AeroModel.
+  m.clean_aero = surrogate::read_aero_model_file(*spec.surrogate_file);
   m.engine = flightsim::make_f16_engine(spec.engine);
   return m;
 }
 
 void run_screen(const ScreenOptions& o) {
-  const scr::ScreeningSpec spec = scr::read_loadout_matrix_file(o.file);
+  scr::ScreeningSpec spec = scr::read_loadout_matrix_file(o.file);
+  if (o.max_loadouts > 0 && spec.loadouts.size() > o.max_loadouts) {
+    std::cout << fmt::format("screening the first {} of {} loadouts (--max-loadouts)\n",
+                             o.max_loadouts, spec.loadouts.size());
+    spec.loadouts.resize(o.max_loadouts);
+  }
   const scr::ScreeningModels models = load_models(spec);
   const fs::path out = fs::absolute(o.out).lexically_normal();
   fs::create_directories(out / "histories");
@@ -144,6 +150,8 @@ void register_screen_command(CLI::App& app) {
   cmd->add_option("--strip-charts", opt->strip_charts,
                   "Worst maneuvers flown again for strip charts")
       ->capture_default_str();
+  cmd->add_option("--max-loadouts", opt->max_loadouts,
+                  "Screen only the first N loadouts of the matrix (a quick, coarse look)");
   cmd->add_flag("--no-html", opt->no_html, "Skip the HTML report (CSV and JSON only)");
   cmd->callback([opt] { run_screen(*opt); });
 }

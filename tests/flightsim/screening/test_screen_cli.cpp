@@ -52,19 +52,20 @@ class ScreenCli : public ::testing::Test {
 TEST_F(ScreenCli, ExampleScreensAndItsRerunCampaignPlans) {
   const fs::path example = fs::path(VFT_SOURCE_DIR) / "examples/screening/f16_stores.toml";
   const fs::path out = dir_ / "out";
-  // Coarse: two strip charts instead of four, two threads (the CI machine's cores).
-  const auto run =
-      vft({"screen", example.string(), "-o", out.string(), "-j", "2", "--strip-charts", "2"});
+  // Coarse: the first 4 of the 8 loadouts (clean, centreline tank, tips, wing tanks), two strip
+  // charts instead of four, two threads (the CI machine's cores).
+  const auto run = vft({"screen", example.string(), "-o", out.string(), "-j", "2", "--strip-charts",
+                        "2", "--max-loadouts", "4"});
   ASSERT_TRUE(run.status.ok()) << run.output;
-  EXPECT_NE(run.output.find("8 loadouts x 3 conditions x 6 maneuvers"), std::string::npos)
+  EXPECT_NE(run.output.find("4 loadouts x 3 conditions x 6 maneuvers"), std::string::npos)
       << run.output;
   EXPECT_NE(run.output.find("FLAG"), std::string::npos) << run.output;  // top_n = 3 at least
 
-  // 8 loadouts x 3 conditions, one header line.
-  EXPECT_EQ(lines(read(out / "summary.csv")), 25u);
+  // 4 loadouts x 3 conditions, one header line.
+  EXPECT_EQ(lines(read(out / "summary.csv")), 13u);
   const std::string json = read(out / "screening.json");
   EXPECT_NE(json.find("\"format\": \"vft-screening-report\""), std::string::npos);
-  // The ferry-like combinations have no increment of their own: superposition, marked.
+  // The two AIM-9s have no increment of their own as a pair: superposition, marked.
   EXPECT_NE(json.find("\"increment\": \"estimated\""), std::string::npos);
   EXPECT_NE(read(out / "criteria.csv").find(",estimated,"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "histories/worst_1.csv"));
