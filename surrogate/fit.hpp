@@ -81,8 +81,12 @@ struct GpOptions {
   GpKernel kernel = GpKernel::matern52;
   double noise_floor = 1e-10;         // least noise variance of the scaled targets (nugget)
   double initial_length_scale = 0.3;  // in units of each input axis's range
-  int max_iterations = 200;           // L-BFGS iterations per process
+  int max_iterations = 200;           // L-BFGS iterations per process and start
+  int starts = 2;                     // initial length scales x1 and x4 (local optima)
   std::size_t max_points = 2500;      // O(n^3): more points in one process is an error
+  // Hyperparameters by maximum likelihood on at most this many of a process's points (a
+  // fixed-seed sample; 0: all), the weights on all of them.
+  std::size_t likelihood_points = 150;
 };
 
 struct FitOptions {

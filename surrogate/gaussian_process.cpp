@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <map>
+#include <random>
 #include <stdexcept>
 
 namespace vft::surrogate {
@@ -96,16 +98,26 @@ Eigen::MatrixXd gp_covariance_matrix(GpKernel kernel, const GpPart& p) {
   return K;
 }
 
+// The likelihood for Ceres, keeping the best point evaluated (a line search that ends in a
+// numerical failure leaves Ceres' parameters at the start).
 class GpNegativeLogLikelihood final : public ceres::FirstOrderFunction {
  public:
-  explicit GpNegativeLogLikelihood(const GpLikelihood& l) : l_(l) {}
+  GpNegativeLogLikelihood(const GpLikelihood& l, std::vector<double>& best, double& best_value)
+      : l_(l), best_(best), best_value_(best_value) {}
   bool Evaluate(const double* parameters, double* cost, double* gradient) const override {
-    return l_.evaluate(parameters, cost, gradient);
+    if (!l_.evaluate(parameters, cost, gradient)) return false;
+    if (*cost < best_value_) {
+      best_value_ = *cost;
+      best_.assign(parameters, parameters + l_.parameter_count());
+    }
+    return true;
   }
   int NumParameters() const override { return l_.parameter_count(); }
 
  private:
   const GpLikelihood& l_;
+  std::vector<double>& best_;
+  double& best_value_;
 };
 
 }  // namespace
@@ -137,30 +149,68 @@ int GpLikelihood::parameter_count() const {
   return n;
 }
 
+namespace {
+
+constexpr double kGpLengthLo = -3.912023005428146;  // log 0.02
+constexpr double kGpLengthHi = 1.6094379124341003;  // log 5
+constexpr double kGpS2Lo = -13.815510557964274;     // log 1e-6
+constexpr double kGpS2Hi = 6.907755278982137;       // log 1e3
+constexpr double kGpNoiseLo = -4.605170185988091;   // log 1e-2
+constexpr double kGpNoiseHi = 23.025850929940457;   // log 1e10
+
+double gp_logistic(double t) { return 1.0 / (1.0 + std::exp(-t)); }
+
+// log v = lo + (hi - lo) s(t): the value, and d(log v)/dt.
+std::pair<double, double> gp_bounded(double t, double lo, double hi) {
+  const double s = gp_logistic(t);
+  return {lo + (hi - lo) * s, (hi - lo) * s * (1.0 - s)};
+}
+
+double gp_unbounded(double log_v, double lo, double hi) {
+  const double s = std::clamp((log_v - lo) / (hi - lo), 1e-9, 1.0 - 1e-9);
+  return std::log(s / (1.0 - s));
+}
+
+}  // namespace
+
 std::vector<double> GpLikelihood::pack(const GpPart& p) const {
   std::vector<double> theta;
-  for (const GpTerm& t : p.terms) {
-    theta.push_back(std::log(t.signal_variance));
-    for (double l : t.length_scales) theta.push_back(std::log(l));
+  for (std::size_t k = 0; k < p.terms.size(); ++k) {
+    const GpTerm& t = p.terms[k];
+    const double ref =
+        std::log(reference_s2.empty() ? part->terms[k].signal_variance : reference_s2[k]);
+    theta.push_back(gp_unbounded(std::log(t.signal_variance), ref + kGpS2Lo, ref + kGpS2Hi));
+    for (double l : t.length_scales) {
+      theta.push_back(gp_unbounded(std::log(l), kGpLengthLo, kGpLengthHi));
+    }
   }
-  theta.push_back(std::log(std::max(p.noise_variance - noise_floor, 1e-300)));
+  const double lf = std::log(noise_floor);
+  theta.push_back(gp_unbounded(std::log(std::max(p.noise_variance - noise_floor, 1e-300)),
+                               lf + kGpNoiseLo, lf + kGpNoiseHi));
   return theta;
 }
 
 void GpLikelihood::unpack(const double* theta, GpPart& p) const {
   std::size_t k = 0;
-  for (GpTerm& t : p.terms) {
-    t.signal_variance = std::exp(theta[k++]);
-    for (double& l : t.length_scales) l = std::exp(theta[k++]);
+  for (std::size_t i = 0; i < p.terms.size(); ++i) {
+    GpTerm& t = p.terms[i];
+    const double ref =
+        std::log(reference_s2.empty() ? part->terms[i].signal_variance : reference_s2[i]);
+    t.signal_variance = std::exp(gp_bounded(theta[k++], ref + kGpS2Lo, ref + kGpS2Hi).first);
+    for (double& l : t.length_scales) {
+      l = std::exp(gp_bounded(theta[k++], kGpLengthLo, kGpLengthHi).first);
+    }
   }
-  p.noise_variance = noise_floor + std::exp(theta[k]);
+  const double lf = std::log(noise_floor);
+  p.noise_variance =
+      noise_floor + std::exp(gp_bounded(theta[k], lf + kGpNoiseLo, lf + kGpNoiseHi).first);
 }
 
 bool GpLikelihood::evaluate(const double* theta, double* value, double* gradient) const {
   GpPart p = *part;
   unpack(theta, p);
   for (std::size_t i = 0, n = static_cast<std::size_t>(parameter_count()); i < n; ++i) {
-    if (!std::isfinite(theta[i]) || std::fabs(theta[i]) > 60) return false;
+    if (!std::isfinite(theta[i])) return false;
   }
   const Eigen::Index n = p.points.rows();
   const Eigen::MatrixXd K = gp_covariance_matrix(kernel, p);
@@ -210,6 +260,19 @@ bool GpLikelihood::evaluate(const double* theta, double* value, double* gradient
     }
   }
   g.back() = 0.5 * (p.noise_variance - noise_floor) * Q.trace();
+  // From d/d(log v) to d/d(theta).
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.terms.size(); ++i) {
+    const double ref =
+        std::log(reference_s2.empty() ? part->terms[i].signal_variance : reference_s2[i]);
+    g[k] *= gp_bounded(theta[k], ref + kGpS2Lo, ref + kGpS2Hi).second;
+    ++k;
+    for (std::size_t d = 0; d < p.terms[i].length_scales.size(); ++d, ++k) {
+      g[k] *= gp_bounded(theta[k], kGpLengthLo, kGpLengthHi).second;
+    }
+  }
+  const double lf = std::log(noise_floor);
+  g[k] *= gp_bounded(theta[k], lf + kGpNoiseLo, lf + kGpNoiseHi).second;
   for (int i = 0; i < np; ++i) gradient[i] = g[static_cast<std::size_t>(i)];
   return true;
 }
@@ -489,12 +552,14 @@ GpPart gp_fit_part(const ModelSpec& spec, const std::vector<const TermSpec*>& gr
     // A rate part's targets are the derivative itself: its multiplier is applied at prediction.
     const bool multiplied = ts->multiplier && !rate;
     if (multiplied) t.multiplier = column(*ts->multiplier, 1.0);
-    has_constant_term = has_constant_term || !multiplied;
     if (spec.symmetric_configuration && t.beta_input >= 0) {
       const bool odd =
           is_lateral(ts->coefficient) != (ts->multiplier && is_antisymmetric(*ts->multiplier));
       t.beta_symmetry = odd ? BetaSymmetry::odd : BetaSymmetry::even;
     }
+    // The targets' mean is taken out only where a term can carry a constant: not multiplied,
+    // and not odd in beta (an odd process is 0 at beta 0).
+    has_constant_term = has_constant_term || (!multiplied && t.beta_symmetry != BetaSymmetry::odd);
     p.terms.push_back(std::move(t));
   }
   const auto n = static_cast<Eigen::Index>(rows.size());
@@ -535,26 +600,61 @@ GpPart gp_fit_part(const ModelSpec& spec, const std::vector<const TermSpec*>& gr
   }
   p.noise_variance = options.noise_floor + 1e-6;
 
-  GpLikelihood like{options.kernel, options.noise_floor, &p, ys};
+  // The hyperparameters from at most `likelihood_points` of the points (a fixed-seed sample:
+  // each likelihood evaluation costs n^3), the weights from all of them.
+  GpPart sample = p;
+  Eigen::VectorXd ys_sample = ys;
+  if (options.likelihood_points > 0 && rows.size() > options.likelihood_points) {
+    std::vector<Eigen::Index> order(rows.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<Eigen::Index>(i);
+    std::mt19937 rng(12345);
+    std::shuffle(order.begin(), order.end(), rng);
+    order.resize(options.likelihood_points);
+    std::sort(order.begin(), order.end());
+    const auto m = static_cast<Eigen::Index>(order.size());
+    sample.points.resize(m, p.points.cols());
+    ys_sample.resize(m);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      sample.points.row(i) = p.points.row(order[static_cast<std::size_t>(i)]);
+      ys_sample(i) = ys(order[static_cast<std::size_t>(i)]);
+    }
+  }
+  GpLikelihood like{options.kernel, options.noise_floor, &sample, ys_sample, {}};
+  for (const GpTerm& t : p.terms) like.reference_s2.push_back(t.signal_variance);
   std::vector<double> theta = like.pack(p);
   ceres::GradientProblemSolver::Options so;
   so.line_search_direction_type = ceres::LBFGS;
   so.max_num_iterations = options.max_iterations;
-  so.function_tolerance = 1e-10;
+  so.function_tolerance = 1e-9;
   so.gradient_tolerance = 1e-8;
   so.parameter_tolerance = 1e-10;
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
-  ceres::GradientProblem problem(new GpNegativeLogLikelihood(like));
-  ceres::GradientProblemSolver::Summary s;
-  double start = 0;
-  if (!like.evaluate(theta.data(), &start, nullptr)) {
+  double best_value = 0;
+  if (!like.evaluate(theta.data(), &best_value, nullptr)) {
     throw std::runtime_error(
         fmt::format("Gaussian-process fit of {}: the initial covariance is not positive definite",
                     summary.name));
   }
-  ceres::Solve(so, problem, theta.data(), &s);
+  std::vector<double> best = theta;
+  ceres::GradientProblem problem(new GpNegativeLogLikelihood(like, best, best_value));
+  ceres::GradientProblemSolver::Summary s;
+  int iterations = 0;
+  // Two starts (the likelihood has local optima): the initial length scales, and 4 times them;
+  // the best point of either.
+  for (int start = 0; start < options.starts && options.max_iterations > 0; ++start) {
+    GpPart st = p;
+    for (GpTerm& t : st.terms) {
+      for (double& l : t.length_scales) l = options.initial_length_scale * (start == 0 ? 1 : 4);
+    }
+    theta = like.pack(st);
+    ceres::Solve(so, problem, theta.data(), &s);
+    iterations += static_cast<int>(s.iterations.size());
+    if (std::getenv("VFT_GP_DEBUG") != nullptr) std::cerr << s.FullReport() << "\n";
+  }
+  theta = best;
   like.unpack(theta.data(), p);
+  like.unpack(theta.data(), sample);
   const Eigen::LLT<Eigen::MatrixXd> llt(gp_covariance_matrix(options.kernel, p));
   if (llt.info() != Eigen::Success) {
     throw std::runtime_error(
@@ -564,7 +664,7 @@ GpPart gp_fit_part(const ModelSpec& spec, const std::vector<const TermSpec*>& gr
   double nll = 0;
   like.evaluate(theta.data(), &nll, nullptr);
   p.log_likelihood = -nll;
-  p.iterations = static_cast<int>(s.iterations.size());
+  p.iterations = iterations;
 
   summary.points = rows.size();
   summary.parameters = static_cast<std::size_t>(like.parameter_count());

@@ -68,15 +68,21 @@ struct GpPart {
 double gp_term_kernel(GpKernel kernel, const GpTerm& term, const GpPart& part, const double* x,
                       const double* y);
 
-// The negative log marginal likelihood of a part's targets `y` (scaled) as a function of the
-// packed hyperparameters (per term: log signal variance, log length scales; last: log of the
-// noise variance above the floor), with its analytic gradient when `gradient` is not null.
-// Returns false when K is not positive definite.
+// The negative log marginal likelihood of a part's scaled targets `y` as a function of packed
+// hyperparameters theta, with its analytic gradient when `gradient` is not null. Each
+// hyperparameter is kept inside bounds by a logistic map, log v = lo + (hi - lo) / (1 + e^-t):
+// length scales in [0.02, 5] axis ranges, signal variances in [1e-6, 1e3] times their reference
+// (the fit's starting value), the noise variance above the floor in [1e-2, 1e10] floors. (Without
+// bounds the likelihood of smooth noise-free data grows without end towards very long length
+// scales and very large variances, where the covariance is numerically singular.) Per term:
+// signal variance, then its length scales; last the noise. Returns false when K is not positive
+// definite.
 struct GpLikelihood {
   GpKernel kernel = GpKernel::matern52;
   double noise_floor = 1e-10;
-  const GpPart* part = nullptr;  // structure and points; hyperparameters are taken from theta
-  Eigen::VectorXd y;             // scaled targets
+  const GpPart* part = nullptr;      // structure and points; hyperparameters come from theta
+  Eigen::VectorXd y;                 // scaled targets
+  std::vector<double> reference_s2;  // per term; empty: the part's own signal variances
 
   int parameter_count() const;
   std::vector<double> pack(const GpPart& p) const;
