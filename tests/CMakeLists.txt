@@ -96,7 +96,7 @@ vft_add_gtest(vft_flightsim_validation_tests LABELS validation
 file(GLOB SCREENING_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/flightsim/screening/*.cpp)
 vft_add_gtest(vft_screening_tests LABELS unit SOURCES ${SCREENING_TEST_SOURCES}
-  LIBS vft_flightsim vft_campaigns)
+  LIBS vft_flightsim vft_campaigns vft_surrogate)
 if(TARGET vft_screening_tests)
   add_dependencies(vft_screening_tests vft)
   target_compile_definitions(vft_screening_tests PRIVATE VFT_EXECUTABLE="$<TARGET_FILE:vft>")
@@ -204,7 +204,7 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 # known-data acceptance and the flown maneuvers on the F-16 tables (tests/surrogate/validation).
 file(GLOB SURROGATE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/surrogate/*.cpp)
 vft_add_gtest(vft_surrogate_tests LABELS unit SOURCES ${SURROGATE_TEST_SOURCES}
-  LIBS vft_surrogate vft_flightsim)
+  LIBS vft_surrogate vft_flightsim pugixml::pugixml)
 file(GLOB SURROGATE_VALIDATION_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/surrogate/validation/*.cpp)
 vft_add_gtest(vft_surrogate_validation_tests LABELS validation

@@ -183,12 +183,20 @@ ConditionResult screen_condition(const ScreeningSpec& spec, const ScreeningModel
   // Bare-airframe linear model: modes and flying-qualities levels (informational: the FLCS
   // augments the F-16 in flight; these say what it has to work with).
   const TrimmableAircraftModel plant(*f.aircraft);
-  const trim::LinearModel lin = trim::linearize(plant, t.state, t.controls);
-  for (const auto& set :
-       {trim::longitudinal_modes(lin.longitudinal()), trim::lateral_modes(lin.lateral())}) {
-    for (const auto& m : set.modes) r.modes.push_back(m);
+  try {
+    const trim::LinearModel lin = trim::linearize(plant, t.state, t.controls);
+    for (const auto& set :
+         {trim::longitudinal_modes(lin.longitudinal()), trim::lateral_modes(lin.lateral())}) {
+      for (const auto& m : set.modes) r.modes.push_back(m);
+    }
+    r.flying_qualities = trim::assess_flying_qualities(lin, plant.gravity_m_s2());
+  } catch (const std::exception& e) {
+    // Informational only (not part of the risk): say why it is missing.
+    trim::CriterionResult none;
+    none.name = "linear_model";
+    none.note = fmt::format("not evaluated: {}", e.what());
+    r.flying_qualities.criteria.push_back(none);
   }
-  r.flying_qualities = trim::assess_flying_qualities(lin, plant.gravity_m_s2());
 
   const AeroModel& aero = *f.aircraft->parts().aero;
   DepartureOptions dopt;
@@ -202,12 +210,22 @@ ConditionResult screen_condition(const ScreeningSpec& spec, const ScreeningModel
 
   double lo = t.state.alpha_rad, hi = t.state.alpha_rad;
   for (const auto& m : spec.maneuvers) {
-    const SimulationResult run = sc_fly(f, spec, m);
     ManeuverOutcome o;
     o.label = m.label;
     o.name = m.name;
     o.duration_s = m.duration_s;
-    o.summary = summarize(run.history, spec.limits);
+    try {
+      o.summary = summarize(sc_fly(f, spec, m).history, spec.limits);
+    } catch (const std::exception& e) {
+      // A run the models refuse (e.g. a surrogate asked outside its validity box with
+      // out_of_box = error) is a loss of control of the screening's knowledge: a finding.
+      o.summary.finite = false;
+      r.criteria.push_back(make_criterion("loss_of_control", m.label, std::nan(""), 0,
+                                          -std::numeric_limits<double>::infinity(), 10.0, "deg",
+                                          fmt::format("the run failed: {}", e.what())));
+      r.maneuvers.push_back(std::move(o));
+      continue;
+    }
     if (o.summary.finite || o.summary.alpha_max_rad >= o.summary.alpha_min_rad) {
       lo = std::min(lo, o.summary.alpha_min_rad);
       hi = std::max(hi, o.summary.alpha_max_rad);
