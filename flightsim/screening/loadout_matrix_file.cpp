@@ -220,7 +220,7 @@ void lm_read_criteria(const TomlTable& root, ScreeningSpec& spec) {
   c.spin_alpha_rad = deg(num("spin_alpha_deg", 25.0, NumberBounds::closed(0, 90)));
   c.cn_beta_dyn_min_per_rad = num("cn_beta_dyn_min_per_deg", 0.0, {}) / units::deg;
   c.lcdp_min_per_rad = num("lcdp_min_per_deg", 0.0, {}) / units::deg;
-  if (c.alpha_max_rad >= c.departure_alpha_rad) {
+  if (t && c.alpha_max_rad >= c.departure_alpha_rad) {  // the defaults are consistent
     throw t->error("departure_alpha_deg", "expected departure_alpha_deg > alpha_max_deg");
   }
 }
@@ -235,7 +235,7 @@ void lm_read_departure(const TomlTable& root, ScreeningSpec& spec) {
   d.alpha_max_rad = num("alpha_max_deg", 45.0, NumberBounds::closed(-20, 90));
   d.alpha_step_rad = num("alpha_step_deg", 1.0, {0.0, 45.0, true, false});
   d.beta_secant_rad = num("beta_secant_deg", 5.0, NumberBounds::closed(0, 20));
-  if (d.alpha_max_rad <= d.alpha_min_rad) {
+  if (t && d.alpha_max_rad <= d.alpha_min_rad) {  // the defaults are consistent
     throw t->error("alpha_max_deg", "expected alpha_max_deg > alpha_min_deg");
   }
 }

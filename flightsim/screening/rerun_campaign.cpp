@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 #include "core/units.hpp"
 #include "flightsim/screening/json_text.hpp"
@@ -104,11 +105,15 @@ std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResult
                      fmt::join(stores, ", "));
     s += fmt::format("# store increments: {}\n\n", results.loadouts[l].increment_basis);
   }
+  // Two maneuvers of the screening that differ only in label would be the same coupled case
+  // (the campaign refuses duplicates): each is written once.
+  std::set<std::tuple<std::size_t, std::string, std::map<std::string, double>, double>> written;
   for (const auto& c : cases) {
     const ConditionResult& r = results.conditions[c.task];
     const CriterionResult& w = r.criteria[r.worst];
     for (const std::size_t m : c.maneuvers) {
       const ManeuverSpec& ms = spec.maneuvers[m];
+      if (!written.insert({c.task, ms.name, ms.params, ms.duration_s}).second) continue;
       std::vector<std::string> params;
       for (const auto& [k, v] : ms.params)
         params.push_back(fmt::format("{} = {}", k, rerun_toml_number(v)));

@@ -1,0 +1,85 @@
+// Which flagged results and maneuvers go into the rerun campaign, on hand-made results: a
+// maneuver over the threshold; a departure flag reruns the maneuvers whose alpha range holds the
+// alpha of the lowest value; a top-N flag the worst maneuver; no trim, no rerun (a comment).
+#include <gtest/gtest.h>
+
+#include "flightsim/screening/rerun_campaign.hpp"
+#include "screening_test_support.hpp"
+
+namespace vft::flightsim::screening {
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180;
+
+ScreeningSpec three_maneuvers() {
+  // The support file's maneuvers: pitch_doublet, roll_360, wind_up_turn.
+  return testing::parse(testing::matrix_text("list = [ { stores = [] } ]\n"));
+}
+
+ConditionResult flown(double alpha_max_deg[3], double risk[3]) {
+  ConditionResult r;
+  r.trimmed = true;
+  r.trim_alpha_rad = 3 * kDegree;
+  r.trim_throttle = 0.3;
+  r.flagged = true;
+  for (int m = 0; m < 3; ++m) {
+    ManeuverOutcome o;
+    o.summary.alpha_min_rad = 2 * kDegree;
+    o.summary.alpha_max_rad = alpha_max_deg[m] * kDegree;
+    o.risk = risk[m];
+    r.maneuvers.push_back(o);
+  }
+  r.criteria.push_back(make_criterion("alpha_limit", "x", 0, 0, 1, 5, "deg"));
+  return r;
+}
+
+TEST(RerunCampaign, ChoosesTheManeuversThatFlagged) {
+  const ScreeningSpec spec = three_maneuvers();
+  ScreeningResults res;
+  res.loadouts.resize(1);
+  double alpha[3] = {8, 5, 27};
+  {  // maneuver 1 over the threshold
+    double risk[3] = {0.1, 1.4, 0.3};
+    res.conditions.push_back(flown(alpha, risk));
+  }
+  {  // a departure flag at alpha 20 deg: only the wind-up turn reached it
+    double risk[3] = {0.1, 0.2, 0.3};
+    ConditionResult r = flown(alpha, risk);
+    CriterionResult c = make_criterion("cn_beta_dyn", "", -0.001, 0, -0.001, 0.002, "1/deg");
+    c.at_alpha_rad = 20 * kDegree;
+    r.criteria.push_back(c);
+    res.conditions.push_back(r);
+  }
+  {  // top-N: nothing over the threshold, the worst maneuver (the roll)
+    double risk[3] = {0.1, 0.6, 0.3};
+    ConditionResult r = flown(alpha, risk);
+    r.flag_reason = "top_n";
+    res.conditions.push_back(r);
+  }
+  {  // not trimmed
+    ConditionResult r;
+    r.flagged = true;
+    r.trim_message = "too slow";
+    r.criteria.push_back(make_criterion("trim", "", 0, 0, -1e300, 1, "1"));
+    res.conditions.push_back(r);
+  }
+  const auto cases = rerun_cases(spec, res);
+  ASSERT_EQ(cases.size(), 3u);
+  EXPECT_EQ(cases[0].maneuvers, std::vector<std::size_t>{1});
+  EXPECT_EQ(cases[1].maneuvers, std::vector<std::size_t>{2});
+  EXPECT_EQ(cases[2].maneuvers, std::vector<std::size_t>{1});
+
+  ScreeningSpec with_mesh = spec;
+  with_mesh.rerun.mesh_file = "/tmp/mesh.su2";
+  const std::string text = rerun_campaign_text(with_mesh, res, "/tmp/work");
+  EXPECT_NE(text.find("maneuver = \"roll_360\""), std::string::npos);
+  EXPECT_NE(text.find("maneuver = \"wind_up_turn\""), std::string::npos);
+  EXPECT_EQ(text.find("maneuver = \"pitch_doublet\""), std::string::npos);
+  EXPECT_NE(text.find("maneuver_parameters = { ramp_s = 3.0 }"), std::string::npos) << text;
+  EXPECT_NE(text.find("# not rerun:"), std::string::npos);
+  EXPECT_NE(text.find("alpha_deg = 3.0"), std::string::npos) << text;
+  EXPECT_THROW((void)rerun_campaign_text(spec, res, "/tmp/work"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vft::flightsim::screening
