@@ -121,13 +121,14 @@ void run_screen(const ScreenOptions& o) {
 
   if (!o.no_html) {
     // Debian's python3 has python3-matplotlib (scripts/install-deps); VFT_PYTHON overrides it.
-    const char* env_python = std::getenv("VFT_PYTHON");
+    // Single-threaded here: the screening's threads have ended.
+    const char* env_python = std::getenv("VFT_PYTHON");  // NOLINT(concurrency-mt-unsafe)
     const std::string python = env_python && *env_python ? env_python : "/usr/bin/python3";
     const std::string cmd = fmt::format(
         "{} {} {} 2>&1", campaigns::shell_quote(python),
         campaigns::shell_quote(std::string(VFT_SOURCE_DIR) + "/scripts/screening-report"),
         campaigns::shell_quote(out.string()));
-    if (std::system(cmd.c_str()) != 0) {
+    if (std::system(cmd.c_str()) != 0) {  // NOLINT(concurrency-mt-unsafe)
       std::cerr << "vft screen: warning: the HTML report failed (python3 with matplotlib is "
                    "needed); the CSV and JSON files are written\n";
     } else {

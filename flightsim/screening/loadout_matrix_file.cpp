@@ -28,7 +28,7 @@ fs::path lm_existing_file(const TomlTable& t, std::string_view key, const fs::pa
                           const char* what) {
   const std::string p = t.string(key);
   if (p.empty()) throw t.error(key, fmt::format("expected the path of the {}", what));
-  const fs::path path = lm_resolve(base, p);
+  fs::path path = lm_resolve(base, p);
   if (!fs::is_regular_file(path)) {
     throw t.error(key, fmt::format("{} not found: {}", what, path.string()));
   }

@@ -80,7 +80,11 @@ void sc_departure_criteria(const ScreeningSpec& spec, const AeroModel& aero,
                            double hi, std::vector<CriterionResult>& out) {
   std::vector<double> alphas{lo};
   const DepartureSweep& d = spec.departure;
-  for (double a = d.alpha_min_rad; a <= d.alpha_max_rad + 1e-12; a += d.alpha_step_rad) {
+  // The sweep's alphas as departure_table computes them (start + i step, no accumulation).
+  const auto n =
+      static_cast<int>(std::floor((d.alpha_max_rad - d.alpha_min_rad) / d.alpha_step_rad + 1e-9));
+  for (int i = 0; i <= n; ++i) {
+    const double a = d.alpha_min_rad + i * d.alpha_step_rad;
     if (a > lo && a < hi) alphas.push_back(a);
   }
   alphas.push_back(hi);
