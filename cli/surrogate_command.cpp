@@ -2,14 +2,20 @@
 //   fit     fit a B-spline model to the current ok results of a database selection
 //   eval    the six coefficients (and optionally the Jacobian) of a model at one condition
 //   report  errors of a model on a database selection, and k-fold cross-validation (JSON)
-//   export  a model as DAVE-ML gridded tables with checkData
+//   export  a model as DAVE-ML gridded tables with checkData, or a JSBSim <aerodynamics> section
+//   suggest a campaign of the next cases where the model is least sure (CV error, GP variance)
 #include <fmt/format.h>
 
+#include <array>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli/commands.hpp"
+#include "core/error.hpp"
 #include "core/units.hpp"
 #include "db/export.hpp"
 #include "db/query.hpp"
@@ -17,7 +23,10 @@
 #include "surrogate/database_source.hpp"
 #include "surrogate/daveml_export.hpp"
 #include "surrogate/fit.hpp"
+#include "surrogate/gaussian_process.hpp"
+#include "surrogate/jsbsim_export.hpp"
 #include "surrogate/model_file.hpp"
+#include "surrogate/suggest.hpp"
 
 namespace vft::cli {
 
@@ -87,14 +96,38 @@ void print_errors(const std::string& title, const ErrorStats& e) {
   }
 }
 
-FitOptions fit_options(double smoothing, const std::string& loss, double scale) {
+FitOptions fit_options(double smoothing, const std::string& loss, double scale,
+                       const std::string& kernel = "matern52") {
   FitOptions o;
   o.smoothing = smoothing;
   o.robust_scale = scale;
   o.loss = loss == "none"     ? RobustLoss::none
            : loss == "cauchy" ? RobustLoss::cauchy
                               : RobustLoss::huber;
+  o.gp.kernel = gp_kernel_from_string(kernel).value_or(GpKernel::matern52);
   return o;
+}
+
+// The structure of a model of either family, to refit it.
+ModelSpec spec_of_model(const AeroModel& m, bool symmetric) {
+  if (const auto* gp = dynamic_cast<const GaussianProcessAeroModel*>(&m)) {
+    return spec_of(gp->model(), symmetric);
+  }
+  return spec_of(dynamic_cast<const SurrogateAeroModel&>(m).model(), symmetric);
+}
+
+void warn_if_asymmetric(const MirrorAsymmetry& a, bool symmetric) {
+  if (!symmetric || a.pairs == 0) return;
+  for (int c = 0; c < kCoefficientCount; ++c) {
+    if (a.percent_of_range(c) > 0.1) {
+      std::cout << fmt::format(
+          "warning   the data are not mirror-symmetric ({} differs from its mirror image by "
+          "{:.3g} % of its range over {} pairs); a symmetric fit keeps only the symmetric part: "
+          "consider --asymmetric\n",
+          coefficient_name(c), a.percent_of_range(c), a.pairs);
+      return;
+    }
+  }
 }
 
 struct FitCommand {
@@ -103,6 +136,7 @@ struct FitCommand {
   std::string knots_alpha, knots_beta, knots_mach;
   double smoothing = 1e-4, robust_scale = 0.02;
   std::string loss = "huber", out_of_box = "clamp_warn_once", name;
+  std::string family = "bspline", kernel = "matern52";
   bool asymmetric = false;
   int folds = 0;
 };
@@ -122,21 +156,35 @@ void run_fit(const FitCommand& o) {
   knot_option(o.knots_alpha, AeroVariable::alpha, "--knots-alpha");
   knot_option(o.knots_beta, AeroVariable::beta, "--knots-beta");
   knot_option(o.knots_mach, AeroVariable::mach, "--knots-mach");
-  const ModelSpec spec = automatic_spec(d.data, knots, !o.asymmetric);
-  const FitOptions opt = fit_options(o.smoothing, o.loss, o.robust_scale);
+  ModelSpec spec = automatic_spec(d.data, knots, !o.asymmetric);
+  spec.family = *model_family_from_string(o.family);
+  const FitOptions opt = fit_options(o.smoothing, o.loss, o.robust_scale, o.kernel);
   FitSummary summary;
-  SurrogateModel model = fit_model(spec, d.data, opt, &summary);
-  model.out_of_box = o.out_of_box == "error" ? OutOfBox::error : OutOfBox::clamp_warn_once;
+  const OutOfBox oob = o.out_of_box == "error" ? OutOfBox::error : OutOfBox::clamp_warn_once;
   ModelSource src{"database", d.description, file_sha256(o.sel.db), stored,
                   d.data.derivatives.size()};
-  SurrogateAeroModel m(std::move(model), d.reference,
-                       o.name.empty() ? "surrogate of " + d.description : o.name, src);
-  json fit = {{"smoothing", opt.smoothing},
-              {"loss", o.loss},
-              {"robust_scale", opt.robust_scale},
+  const std::string name = o.name.empty() ? "surrogate of " + d.description : o.name;
+  std::optional<SurrogateAeroModel> bs;
+  std::optional<GaussianProcessAeroModel> gp;
+  json fit = {{"family", std::string(to_string(spec.family))},
               {"symmetric_configuration", !o.asymmetric},
-              {"mirror_images_added", d.data.points.size() - stored},
-              {"seconds", summary.seconds}};
+              {"mirror_images_added", d.data.points.size() - stored}};
+  if (spec.family == ModelFamily::gaussian_process) {
+    GaussianProcessModel model = fit_gaussian_process(spec, d.data, opt.gp, &summary);
+    model.out_of_box = oob;
+    gp.emplace(std::move(model), d.reference, name, src);
+    fit["kernel"] = std::string(to_string(opt.gp.kernel));
+    fit["noise_floor"] = opt.gp.noise_floor;
+  } else {
+    SurrogateModel model = fit_model(spec, d.data, opt, &summary);
+    model.out_of_box = oob;
+    bs.emplace(std::move(model), d.reference, name, src);
+    fit["smoothing"] = opt.smoothing;
+    fit["loss"] = o.loss;
+    fit["robust_scale"] = opt.robust_scale;
+  }
+  fit["seconds"] = summary.seconds;
+  warn_if_asymmetric(summary.mirror, !o.asymmetric);
   for (const auto& p : summary.parts) {
     fit["parts"][p.name] = {{"points", p.points},   {"parameters", p.parameters},
                             {"rms", p.rms},         {"range", p.range},
@@ -156,7 +204,11 @@ void run_fit(const FitCommand& o) {
     fit["cross_validation"] = {{"folds", o.folds}, {"errors", errors_json(cv)}};
     print_errors(fmt::format("{}-fold cross-validation", o.folds), cv);
   }
-  write_model_file(o.out, m, fit);
+  if (gp) {
+    write_model_file(o.out, *gp, fit);
+  } else {
+    write_model_file(o.out, *bs, fit);
+  }
   std::cout << "wrote     " << o.out << '\n';
 }
 
@@ -168,7 +220,9 @@ struct EvalCommand {
 };
 
 void run_eval(const EvalCommand& o) {
-  const SurrogateAeroModel m = read_model_file(o.model);
+  const std::shared_ptr<const AeroModel> model = read_aero_model_file(o.model);
+  const AeroModel& m = *model;
+  const auto* gp = dynamic_cast<const GaussianProcessAeroModel*>(model.get());
   AeroInput in;
   in.alpha_rad = o.alpha_deg * units::deg;
   in.beta_rad = o.beta_deg * units::deg;
@@ -183,6 +237,14 @@ void run_eval(const EvalCommand& o) {
   const double v[6] = {c.CX, c.CY, c.CZ, c.Cl, c.Cm, c.Cn};
   json j;
   for (int k = 0; k < 6; ++k) j[std::string(coefficient_name(k))] = v[k];
+  std::array<double, kCoefficientCount> sd{};
+  if (gp != nullptr) {
+    const auto var = gp->model().variance(in);
+    for (int k = 0; k < 6; ++k) {
+      sd[static_cast<std::size_t>(k)] = std::sqrt(var[static_cast<std::size_t>(k)]);
+      j["std_dev"][std::string(coefficient_name(k))] = sd[static_cast<std::size_t>(k)];
+    }
+  }
   if (o.jacobian) {
     const AeroJacobian jac = m.jacobian(in);
     for (int k = 0; k < 6; ++k) {
@@ -197,8 +259,11 @@ void run_eval(const EvalCommand& o) {
     std::cout << j.dump(1) << '\n';
     return;
   }
-  for (int k = 0; k < 6; ++k)
-    std::cout << fmt::format("{:<3} {:.10g}\n", coefficient_name(k), v[k]);
+  for (int k = 0; k < 6; ++k) {
+    std::cout << fmt::format("{:<3} {:.10g}", coefficient_name(k), v[k]);
+    if (gp != nullptr) std::cout << fmt::format("  (sd {:.4g})", sd[static_cast<std::size_t>(k)]);
+    std::cout << '\n';
+  }
   if (o.jacobian) {
     std::cout << "Jacobian (per rad of angles and deflections, per unit of Mach and rates):\n"
               << j["jacobian"].dump(1) << '\n';
@@ -215,7 +280,8 @@ struct ReportCommand {
 };
 
 void run_report(const ReportCommand& o) {
-  const SurrogateAeroModel m = read_model_file(o.model);
+  const std::shared_ptr<const AeroModel> model = read_aero_model_file(o.model);
+  const AeroModel& m = *model;
   db::Database database(o.sel.db, false);
   DatabaseData d = dataset_from_database(database, filter_of(o.sel));
   if (!o.asymmetric) add_mirror_images(d.data);
@@ -229,7 +295,7 @@ void run_report(const ReportCommand& o) {
   report["errors_on_selection"] = errors_json(on_data);
   print_errors("model on the selection", on_data);
   if (o.folds > 1) {
-    const ErrorStats cv = cross_validate(spec_of(m.model(), !o.asymmetric), d.data,
+    const ErrorStats cv = cross_validate(spec_of_model(m, !o.asymmetric), d.data,
                                          fit_options(o.smoothing, o.loss, o.robust_scale), o.folds);
     report["cross_validation"] = {{"folds", o.folds}, {"errors", errors_json(cv)}};
     print_errors(fmt::format("{}-fold cross-validation (the model's structure refitted)", o.folds),
@@ -246,8 +312,117 @@ struct ExportCommand {
 };
 
 void run_export(const ExportCommand& o) {
+  if (model_file_family(o.model) != ModelFamily::bspline) {
+    throw InputError({o.model, std::nullopt, std::nullopt, "family"},
+                     "export writes the tables of B-spline models; this is a gaussian_process "
+                     "model (fit a B-spline model to export)");
+  }
   const SurrogateAeroModel m = read_model_file(o.model);
-  write_daveml(o.out, m, {o.refine, o.check_points, 1e-9});
+  if (o.format == "jsbsim") {
+    write_jsbsim(o.out, m, {o.refine});
+  } else {
+    write_daveml(o.out, m, {o.refine, o.check_points, 1e-9});
+  }
+  std::cout << "wrote     " << o.out << '\n';
+}
+
+struct SuggestCommand {
+  std::string model, out, method = "auto";
+  Selection sel;
+  std::string alpha = "", beta = "0", mach = "";
+  std::size_t count = 8;
+  int grid = 9, folds = 5;
+  bool asymmetric = false;
+  // The campaign file's other tables.
+  std::string campaign_name, aircraft, campaign_db, mesh_file, mesh_level = "coarse",
+                                                               mesh_axes = "x_aft_z_up", work_dir;
+  double mesh_scale = 1, altitude_m = 0, extrude = 0;
+  std::vector<std::string> markers;
+};
+
+std::pair<double, double> range_option(const std::string& text, const std::string& what) {
+  const auto colon = text.find(':');
+  try {
+    std::size_t used = 0;
+    if (colon == std::string::npos) {
+      const double v = std::stod(text, &used);
+      if (used != text.size()) throw std::invalid_argument(what);
+      return {v, v};
+    }
+    const double lo = std::stod(text.substr(0, colon), &used);
+    if (used != colon) throw std::invalid_argument(what);
+    const std::string hi_text = text.substr(colon + 1);
+    const double hi = std::stod(hi_text, &used);
+    if (used != hi_text.size()) throw std::invalid_argument(what);
+    return {lo, hi};
+  } catch (const std::logic_error&) {
+    throw std::invalid_argument(fmt::format("{} '{}': expected MIN:MAX or one number", what, text));
+  }
+}
+
+void run_suggest(const SuggestCommand& o) {
+  const std::shared_ptr<const AeroModel> model = read_aero_model_file(o.model);
+  const auto* gp = dynamic_cast<const GaussianProcessAeroModel*>(model.get());
+  db::Database database(o.sel.db, false);
+  DatabaseData d = dataset_from_database(database, filter_of(o.sel));
+  if (!o.asymmetric) add_mirror_images(d.data);
+  Envelope env;
+  const auto a = range_option(o.alpha, "--alpha-deg");
+  const auto b = range_option(o.beta, "--beta-deg");
+  env.alpha = {a.first * units::deg, a.second * units::deg};
+  env.beta = {b.first * units::deg, b.second * units::deg};
+  env.mach = range_option(o.mach, "--mach");
+  SuggestOptions so;
+  so.count = o.count;
+  so.grid = o.grid;
+  so.folds = o.folds;
+  const std::string method = o.method == "auto" ? (gp != nullptr ? "variance" : "cv") : o.method;
+  so.method = method == "variance" ? SuggestMethod::gp_variance : SuggestMethod::cross_validation;
+  const ModelSpec spec = spec_of_model(*model, !o.asymmetric);
+  const auto cases =
+      suggest_cases(spec, d.data, FitOptions{}, env, so, gp != nullptr ? &gp->model() : nullptr);
+
+  CampaignTemplate t;
+  t.name = o.campaign_name.empty() ? "surrogate suggestions" : o.campaign_name;
+  t.aircraft = std::filesystem::absolute(o.aircraft);
+  t.database = std::filesystem::absolute(o.campaign_db.empty() ? o.sel.db : o.campaign_db);
+  t.mesh_file = std::filesystem::absolute(o.mesh_file);
+  if (!o.work_dir.empty()) t.work_dir = std::filesystem::absolute(o.work_dir);
+  t.mesh_level = o.mesh_level;
+  t.mesh_axes = o.mesh_axes;
+  t.mesh_scale = o.mesh_scale;
+  if (o.extrude > 0) t.extrude_2d_thickness = o.extrude;
+  for (const std::string& mk : o.markers) {
+    const auto eq = mk.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == mk.size()) {
+      throw std::invalid_argument(fmt::format("--marker '{}': expected NAME=KIND", mk));
+    }
+    t.markers.push_back({mk.substr(0, eq), mk.substr(eq + 1)});
+  }
+  if (o.sel.configuration.empty()) {
+    throw std::invalid_argument("suggest: --configuration names the campaign's configuration");
+  }
+  t.configuration = o.sel.configuration;
+  t.loadout = o.sel.loadout.empty() ? "clean" : o.sel.loadout;
+  t.altitude_m = o.altitude_m;
+  const std::string header = fmt::format(
+      "Written by vft surrogate suggest: the {} next cases of {}\n(method {}, envelope alpha "
+      "{:g}..{:g} deg, beta {:g}..{:g} deg, Mach {:g}..{:g}, grid {} per axis; data: {} static "
+      "points of {}).",
+      cases.size(), o.model, method == "variance" ? "GP variance" : "cross-validation error",
+      a.first, a.second, b.first, b.second, env.mach.first, env.mach.second, o.grid,
+      d.data.points.size(), d.description);
+  const std::filesystem::path out = std::filesystem::absolute(o.out);
+  const std::string text = suggestion_campaign_text(t, cases, header, out.parent_path());
+  std::ofstream f(out);
+  f << text;
+  if (!f) throw std::runtime_error("cannot write " + out.string());
+  std::cout << fmt::format("suggested {} cases ({}):\n", cases.size(),
+                           method == "variance" ? "GP variance" : "cross-validation error");
+  for (const SuggestedCase& c : cases) {
+    std::cout << fmt::format("  alpha {:8.3f} deg  beta {:7.3f} deg  Mach {:.3f}  score {:.4g}\n",
+                             c.alpha_rad / units::deg, c.beta_rad / units::deg, c.mach, c.score);
+  }
   std::cout << "wrote     " << o.out << '\n';
 }
 
@@ -279,6 +454,12 @@ void register_surrogate_commands(CLI::App& app) {
   f->add_flag("--asymmetric", fit->asymmetric,
               "no symmetry in beta (an asymmetric configuration); default: CY, Cl, Cn odd");
   f->add_option("--folds", fit->folds, "k-fold cross-validation into the model file (0: none)");
+  f->add_option("--family", fit->family, "bspline or gaussian_process (gp)")
+      ->check(CLI::IsMember({"bspline", "gaussian_process", "gp"}))
+      ->capture_default_str();
+  f->add_option("--kernel", fit->kernel, "Gaussian-process kernel: matern52 or squared_exponential")
+      ->check(CLI::IsMember({"matern52", "squared_exponential"}))
+      ->capture_default_str();
   f->callback([fit] { run_fit(*fit); });
 
   auto ev = std::make_shared<EvalCommand>();
@@ -307,13 +488,48 @@ void register_surrogate_commands(CLI::App& app) {
   r->callback([rep] { run_report(*rep); });
 
   auto ex = std::make_shared<ExportCommand>();
-  CLI::App* x = sur->add_subcommand("export", "Export a model (DAVE-ML gridded tables)");
+  CLI::App* x = sur->add_subcommand(
+      "export", "Export a model (DAVE-ML gridded tables, JSBSim <aerodynamics> section)");
   x->add_option("model", ex->model, "model file")->required();
-  x->add_option("--format", ex->format, "daveml")->check(CLI::IsMember({"daveml"}));
+  x->add_option("--format", ex->format, "daveml or jsbsim")
+      ->check(CLI::IsMember({"daveml", "jsbsim"}))
+      ->capture_default_str();
   x->add_option("-o,--out", ex->out, "output file")->required();
   x->add_option("--refine", ex->refine, "table nodes per knot interval")->capture_default_str();
   x->add_option("--check-points", ex->check_points, "checkData staticShots")->capture_default_str();
   x->callback([ex] { run_export(*ex); });
+
+  auto sg = std::make_shared<SuggestCommand>();
+  CLI::App* g = sur->add_subcommand(
+      "suggest", "Campaign of the next cases where the CV error or the GP variance is largest");
+  g->add_option("model", sg->model, "model file (its structure is refitted; a GP's variance)")
+      ->required();
+  add_selection(g, sg->sel);
+  g->add_option("-o,--out", sg->out, "campaign file to write (TOML)")->required();
+  g->add_option("-n,--count", sg->count, "cases to suggest")->capture_default_str();
+  g->add_option("--alpha-deg", sg->alpha, "envelope: MIN:MAX deg")->required();
+  g->add_option("--beta-deg", sg->beta, "envelope: MIN:MAX deg")->capture_default_str();
+  g->add_option("--mach", sg->mach, "envelope: MIN:MAX")->required();
+  g->add_option("--method", sg->method,
+                "variance (GP), cv (cross-validation error) or auto (variance for a GP model)")
+      ->check(CLI::IsMember({"auto", "variance", "cv"}))
+      ->capture_default_str();
+  g->add_option("--grid", sg->grid, "candidate values per envelope axis")->capture_default_str();
+  g->add_option("--folds", sg->folds, "cross-validation folds (cv)")->capture_default_str();
+  g->add_flag("--asymmetric", sg->asymmetric, "no symmetry in beta");
+  g->add_option("--campaign-name", sg->campaign_name, "the campaign's name");
+  g->add_option("--aircraft-file", sg->aircraft, "the campaign's aircraft file")->required();
+  g->add_option("--campaign-db", sg->campaign_db, "the campaign's database (default: --db)");
+  g->add_option("--work-dir", sg->work_dir, "the campaign's work directory");
+  g->add_option("--mesh-file", sg->mesh_file, "the campaign's mesh")->required();
+  g->add_option("--mesh-level", sg->mesh_level, "coarse, medium or fine")->capture_default_str();
+  g->add_option("--mesh-axes", sg->mesh_axes, "body, x_aft_z_up, x_aft_y_up")
+      ->capture_default_str();
+  g->add_option("--mesh-scale", sg->mesh_scale, "mesh units to metres")->capture_default_str();
+  g->add_option("--extrude-2d-thickness", sg->extrude, "run a 2-D mesh as an extrusion");
+  g->add_option("--marker", sg->markers, "NAME=KIND boundary marker (repeatable)");
+  g->add_option("--altitude-m", sg->altitude_m, "altitude of the cases")->capture_default_str();
+  g->callback([sg] { run_suggest(*sg); });
 }
 
 }  // namespace vft::cli

@@ -6,8 +6,10 @@ add_library(vft_surrogate STATIC
   fit.cpp
   model_file.cpp
   daveml_export.cpp
+  jsbsim_export.cpp
   database_source.cpp
-  spec.cpp)
+  spec.cpp
+  suggest.cpp)
 vft_target_defaults(vft_surrogate)
 target_link_libraries(vft_surrogate PUBLIC vft_core vft_db nlohmann_json::nlohmann_json
                                     PRIVATE Ceres::ceres)

@@ -481,6 +481,68 @@ std::array<double, kCoefficientCount> GaussianProcessModel::variance(const AeroI
   return out;
 }
 
+Eigen::MatrixXd GaussianProcessModel::posterior_covariance(int coefficient,
+                                                           const std::vector<AeroInput>& in) const {
+  const auto m = static_cast<Eigen::Index>(in.size());
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(m, m);
+  std::vector<AeroInput> clamped_in;
+  std::array<bool, kAeroVariableCount> clamped;
+  for (const AeroInput& x : in) clamped_in.push_back(clamp(x, clamped));
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const GpPart& p = parts_[k];
+    if (p.coefficient != coefficient) continue;
+    Eigen::VectorXd mult(m);
+    std::vector<std::vector<double>> xs;
+    for (Eigen::Index a = 0; a < m; ++a) {
+      const AeroInput& x = clamped_in[static_cast<std::size_t>(a)];
+      mult(a) = p.rate ? get(x, *p.rate) : 1.0;
+      xs.push_back(gp_query(p, x));
+    }
+    if (mult.cwiseAbs().maxCoeff() == 0.0) continue;
+    const Eigen::Index n = p.points.rows();
+    Eigen::MatrixXd ks(n, m);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::vector<double> xi = gp_row(p, i);
+      for (Eigen::Index a = 0; a < m; ++a) {
+        ks(i, a) = gp_covariance(kernel_, p, xi.data(), xs[static_cast<std::size_t>(a)].data());
+      }
+    }
+    const Eigen::MatrixXd v = factors_[k].matrixL().solve(ks);
+    Eigen::MatrixXd c = -v.transpose() * v;
+    for (Eigen::Index a = 0; a < m; ++a) {
+      for (Eigen::Index b = 0; b <= a; ++b) {
+        const double kab = gp_covariance(kernel_, p, xs[static_cast<std::size_t>(a)].data(),
+                                         xs[static_cast<std::size_t>(b)].data());
+        c(a, b) += kab;
+        if (b != a) c(b, a) = c(a, b);
+      }
+    }
+    out += p.scale * p.scale * (mult * mult.transpose()).cwiseProduct(c);
+  }
+  return out;
+}
+
+ModelSpec spec_of(const GaussianProcessModel& model, bool symmetric_configuration) {
+  ModelSpec s;
+  s.family = ModelFamily::gaussian_process;
+  s.symmetric_configuration = symmetric_configuration;
+  for (const auto& [v, range] : model.box()) s.axes.push_back({v, {range.first, range.second}});
+  for (const GpPart& p : model.parts()) {
+    for (const GpTerm& t : p.terms) {
+      TermSpec ts;
+      ts.coefficient = p.coefficient;
+      for (int c : t.inputs) ts.variables.push_back(p.columns[static_cast<std::size_t>(c)]);
+      if (p.rate) {
+        ts.multiplier = p.rate;
+      } else if (t.multiplier >= 0) {
+        ts.multiplier = p.columns[static_cast<std::size_t>(t.multiplier)];
+      }
+      s.terms.push_back(ts);
+    }
+  }
+  return s;
+}
+
 GaussianProcessAeroModel::GaussianProcessAeroModel(GaussianProcessModel model,
                                                    ReferenceGeometry reference, std::string name,
                                                    ModelSource source)

@@ -113,6 +113,8 @@ class GaussianProcessModel {
   std::array<double, kCoefficientCount> evaluate(const AeroInput& in, AeroJacobian& jac) const;
   // The posterior variance of each coefficient (latent, noise excluded).
   std::array<double, kCoefficientCount> variance(const AeroInput& in) const;
+  // The posterior covariance of one coefficient between inputs (clamped as by evaluate).
+  Eigen::MatrixXd posterior_covariance(int coefficient, const std::vector<AeroInput>& in) const;
 
   OutOfBox out_of_box = OutOfBox::clamp_warn_once;
   std::size_t clamp_count() const { return clamp_count_.load(std::memory_order_relaxed); }
@@ -150,6 +152,9 @@ class GaussianProcessAeroModel final : public AeroModel {
   std::string name_;
   ModelSource source_;
 };
+
+// The structure of a fitted process model (axes: its validity box), to refit it.
+ModelSpec spec_of(const GaussianProcessModel& model, bool symmetric_configuration);
 
 // Fits the processes of `spec` (its axes give the inputs' scales and the validity box; their
 // breakpoints are not used otherwise) to `data`. std::invalid_argument as fit_model, and for

@@ -238,7 +238,7 @@ cmake_language(DEFER CALL vft_add_unit_tests_target)
 file(GLOB SURROGATE_CLI_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/surrogate/cli/*.cpp)
 vft_add_gtest(vft_surrogate_cli_tests LABELS unit SOURCES ${SURROGATE_CLI_TEST_SOURCES}
-  LIBS vft_surrogate vft_flightsim)
+  LIBS vft_surrogate vft_flightsim pugixml::pugixml)
 if(TARGET vft_surrogate_cli_tests)
   add_dependencies(vft_surrogate_cli_tests vft)
   target_compile_definitions(vft_surrogate_cli_tests PRIVATE VFT_EXECUTABLE="$<TARGET_FILE:vft>")
