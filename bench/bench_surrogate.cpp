@@ -1,6 +1,7 @@
 // Surrogate model benchmarks (issue 9): the fit of a six-coefficient F-16 model to 10,000
 // points, and the evaluation of all six coefficients (with and without the analytic Jacobian)
-// beside the Stevens-Lewis tables the model was fitted to.
+// beside the Stevens-Lewis tables the model was fitted to; the Gaussian-process family's fit
+// (1,000 points: its cost is cubic in the points) and evaluation (mean, Jacobian, variance).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -8,6 +9,7 @@
 #include "core/units.hpp"
 #include "flightsim/aero/stevens_lewis_aero.hpp"
 #include "surrogate/fit.hpp"
+#include "surrogate/gaussian_process.hpp"
 
 namespace {
 
@@ -144,6 +146,61 @@ void BM_SurrogateEvaluateSixWithJacobian(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SurrogateEvaluateSixWithJacobian);
+
+ModelSpec gp_spec() {
+  ModelSpec s = spec();
+  s.family = ModelFamily::gaussian_process;
+  return s;
+}
+
+const GaussianProcessAeroModel& fitted_gp() {
+  static const GaussianProcessAeroModel m(
+      fit_gaussian_process(gp_spec(), data(tables(), 1000), GpOptions{}), tables().reference(),
+      "bench gp");
+  return m;
+}
+
+void BM_GpFit1000Points(benchmark::State& state) {
+  const Dataset d = data(tables(), 1000);
+  for (auto _ : state) {
+    GaussianProcessModel m = fit_gaussian_process(gp_spec(), d, GpOptions{});
+    benchmark::DoNotOptimize(m);
+  }
+  state.counters["points"] = static_cast<double>(d.points.size());
+}
+BENCHMARK(BM_GpFit1000Points)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_GpEvaluateSix(benchmark::State& state) {
+  const auto& m = fitted_gp();
+  const auto in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(m.evaluate(in[i++ & 1023]));
+  }
+}
+BENCHMARK(BM_GpEvaluateSix)->Unit(benchmark::kMicrosecond);
+
+void BM_GpEvaluateSixWithJacobian(benchmark::State& state) {
+  const auto& m = fitted_gp();
+  const auto in = inputs();
+  std::size_t i = 0;
+  AeroJacobian j;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(m.model().evaluate(in[i++ & 1023], j));
+    benchmark::DoNotOptimize(j);
+  }
+}
+BENCHMARK(BM_GpEvaluateSixWithJacobian)->Unit(benchmark::kMicrosecond);
+
+void BM_GpVarianceSix(benchmark::State& state) {
+  const auto& m = fitted_gp();
+  const auto in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(m.model().variance(in[i++ & 1023]));
+  }
+}
+BENCHMARK(BM_GpVarianceSix)->Unit(benchmark::kMicrosecond);
 
 void BM_StevensLewisTablesEvaluateSix(benchmark::State& state) {
   const auto& sl = tables();

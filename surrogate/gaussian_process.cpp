@@ -292,7 +292,8 @@ GaussianProcessModel::GaussianProcessModel(const GaussianProcessModel& o)
       kernel_(o.kernel_),
       parts_(o.parts_),
       box_(o.box_),
-      factors_(o.factors_) {}
+      factors_(o.factors_),
+      rows_(o.rows_) {}
 
 GaussianProcessModel& GaussianProcessModel::operator=(const GaussianProcessModel& o) {
   if (this != &o) {
@@ -300,6 +301,7 @@ GaussianProcessModel& GaussianProcessModel::operator=(const GaussianProcessModel
     parts_ = o.parts_;
     box_ = o.box_;
     factors_ = o.factors_;
+    rows_ = o.rows_;
     out_of_box = o.out_of_box;
     clamp_count_ = 0;
     warned_ = false;
@@ -309,6 +311,7 @@ GaussianProcessModel& GaussianProcessModel::operator=(const GaussianProcessModel
 
 void GaussianProcessModel::factorize() {
   factors_.clear();
+  rows_.clear();
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     const GpPart& p = parts_[k];
     const auto cols = static_cast<std::size_t>(p.points.cols());
@@ -329,6 +332,13 @@ void GaussianProcessModel::factorize() {
         }
       }
     }
+    std::vector<double> rows(static_cast<std::size_t>(p.points.size()));
+    for (Eigen::Index i = 0; i < p.points.rows(); ++i) {
+      for (Eigen::Index c = 0; c < p.points.cols(); ++c) {
+        rows[static_cast<std::size_t>(i * p.points.cols() + c)] = p.points(i, c);
+      }
+    }
+    rows_.push_back(std::move(rows));
     factors_.emplace_back(gp_covariance_matrix(kernel_, p));
     if (factors_.back().info() != Eigen::Success) {
       throw std::invalid_argument(
@@ -382,40 +392,71 @@ std::vector<double> gp_query(const GpPart& p, const AeroInput& in) {
 }
 
 // Value of a part's process at x (mean + scale f) and, when `grad` is given, d/d(column) in
-// file units.
-double gp_part_value(GpKernel kernel, const GpPart& p, const std::vector<double>& x,
-                     std::vector<double>* grad) {
+// file units. `rows`: the part's points, row-major (n x columns).
+double gp_part_value(GpKernel kernel, const GpPart& p, const double* rows,
+                     const std::vector<double>& x, std::vector<double>* grad) {
   const Eigen::Index n = p.points.rows();
   const auto cols = p.columns.size();
   if (grad != nullptr) grad->assign(cols, 0.0);
+  // Per term: 1 / (scale x length) of each input, and the multiplier at x.
+  constexpr std::size_t kMaxInputs = 8;
+  struct Prepared {
+    std::array<double, kMaxInputs> inv_h{};
+    std::array<std::size_t, kMaxInputs> col{};
+    std::size_t dims = 0;
+    double mx = 1, s = 0, s2 = 1;
+    int beta = -1, multiplier = -1;
+  };
+  std::array<Prepared, 8> prep;
+  const std::size_t terms = std::min<std::size_t>(p.terms.size(), prep.size());
+  if (p.terms.size() > prep.size()) throw std::invalid_argument("Gaussian process: > 8 terms");
+  for (std::size_t k = 0; k < terms; ++k) {
+    const GpTerm& t = p.terms[k];
+    Prepared& q = prep[k];
+    if (t.inputs.size() > kMaxInputs) throw std::invalid_argument("Gaussian process: > 8 inputs");
+    q.dims = t.inputs.size();
+    for (std::size_t d = 0; d < q.dims; ++d) {
+      q.col[d] = static_cast<std::size_t>(t.inputs[d]);
+      q.inv_h[d] = 1.0 / (p.column_scales[q.col[d]] * t.length_scales[d]);
+    }
+    q.mx = gp_multiplier(t, x.data());
+    q.s = gp_symmetry_sign(t);
+    q.s2 = t.signal_variance;
+    q.beta = t.beta_input;
+    q.multiplier = t.multiplier;
+  }
   double f = 0;
-  std::vector<double> xi(cols);
   for (Eigen::Index i = 0; i < n; ++i) {
-    for (std::size_t c = 0; c < cols; ++c) xi[c] = p.points(i, static_cast<Eigen::Index>(c));
+    const double* xi = rows + static_cast<std::size_t>(i) * cols;
     const double w = p.weights(i);
-    for (const GpTerm& t : p.terms) {
-      const double mx = gp_multiplier(t, x.data()), mi = gp_multiplier(t, xi.data());
-      const double s = gp_symmetry_sign(t);
+    for (std::size_t k = 0; k < terms; ++k) {
+      const Prepared& q = prep[k];
+      // A term whose multiplier is 0 here adds nothing (but its multiplier's derivative).
+      if (q.mx == 0.0 && grad == nullptr) continue;
+      const double mi = q.multiplier < 0 ? 1.0 : xi[q.multiplier];
       double kv = 0;
-      for (int image = 0; image < (s != 0.0 ? 2 : 1); ++image) {
+      for (int image = 0; image < (q.s != 0.0 ? 2 : 1); ++image) {
         const bool mirror = image == 1;
-        const double iw = s == 0.0 ? 1.0 : (mirror ? 0.5 * s : 0.5);
-        const KernelAt b = gp_base(kernel, gp_r2(t, p, x.data(), xi.data(), mirror));
+        const double iw = q.s == 0.0 ? 1.0 : (mirror ? 0.5 * q.s : 0.5);
+        std::array<double, kMaxInputs> u{};
+        double r2 = 0;
+        for (std::size_t d = 0; d < q.dims; ++d) {
+          const double yj =
+              (mirror && static_cast<int>(d) == q.beta) ? -xi[q.col[d]] : xi[q.col[d]];
+          u[d] = (x[q.col[d]] - yj) * q.inv_h[d];
+          r2 += u[d] * u[d];
+        }
+        const KernelAt b = gp_base(kernel, r2);
         kv += iw * b.value;
         if (grad != nullptr) {
-          for (std::size_t d = 0; d < t.inputs.size(); ++d) {
-            const auto c = static_cast<std::size_t>(t.inputs[d]);
-            const double yj = (mirror && static_cast<int>(d) == t.beta_input) ? -xi[c] : xi[c];
-            const double h = p.column_scales[c] * t.length_scales[d];
-            (*grad)[c] +=
-                w * mx * mi * t.signal_variance * iw * b.d_r2 * 2.0 * (x[c] - yj) / (h * h);
-          }
+          const double g = w * q.mx * mi * q.s2 * iw * b.d_r2 * 2.0;
+          for (std::size_t d = 0; d < q.dims; ++d) (*grad)[q.col[d]] += g * u[d] * q.inv_h[d];
         }
       }
-      kv *= t.signal_variance;
-      f += w * mx * mi * kv;
-      if (grad != nullptr && t.multiplier >= 0) {
-        (*grad)[static_cast<std::size_t>(t.multiplier)] += w * mi * kv;
+      kv *= q.s2;
+      f += w * q.mx * mi * kv;
+      if (grad != nullptr && q.multiplier >= 0) {
+        (*grad)[static_cast<std::size_t>(q.multiplier)] += w * mi * kv;
       }
     }
   }
@@ -431,8 +472,10 @@ std::array<double, kCoefficientCount> GaussianProcessModel::evaluate(const AeroI
   std::array<bool, kAeroVariableCount> clamped;
   const AeroInput c = clamp(in, clamped);
   std::array<double, kCoefficientCount> out{};
-  for (const GpPart& p : parts_) {
-    const double v = gp_part_value(kernel_, p, gp_query(p, c), nullptr);
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const GpPart& p = parts_[k];
+    if (p.rate && get(c, *p.rate) == 0.0) continue;  // a rate part times a zero rate
+    const double v = gp_part_value(kernel_, p, rows_[k].data(), gp_query(p, c), nullptr);
     out[static_cast<std::size_t>(p.coefficient)] += p.rate ? get(c, *p.rate) * v : v;
   }
   return out;
@@ -445,14 +488,15 @@ std::array<double, kCoefficientCount> GaussianProcessModel::evaluate(const AeroI
   std::array<double, kCoefficientCount> out{};
   jac.setZero();
   std::vector<double> grad;
-  for (const GpPart& p : parts_) {
-    const double v = gp_part_value(kernel_, p, gp_query(p, c), &grad);
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const GpPart& p = parts_[k];
+    const double v = gp_part_value(kernel_, p, rows_[k].data(), gp_query(p, c), &grad);
     const double m = p.rate ? get(c, *p.rate) : 1.0;
     out[static_cast<std::size_t>(p.coefficient)] += m * v;
-    for (std::size_t k = 0; k < p.columns.size(); ++k) {
-      const AeroVariable var = p.columns[k];
+    for (std::size_t q = 0; q < p.columns.size(); ++q) {
+      const AeroVariable var = p.columns[q];
       if (clamped[static_cast<std::size_t>(var)]) continue;
-      jac(p.coefficient, static_cast<int>(var)) += m * grad[k] * file_scale(var);
+      jac(p.coefficient, static_cast<int>(var)) += m * grad[q] * file_scale(var);
     }
     if (p.rate) jac(p.coefficient, static_cast<int>(*p.rate)) += v;
   }

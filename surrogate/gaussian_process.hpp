@@ -128,6 +128,7 @@ class GaussianProcessModel {
   std::vector<GpPart> parts_;
   std::vector<std::pair<AeroVariable, std::pair<double, double>>> box_;
   std::vector<Eigen::LLT<Eigen::MatrixXd>> factors_;
+  std::vector<std::vector<double>> rows_;  // each part's points, row-major
   mutable std::atomic<std::size_t> clamp_count_{0};
   mutable std::atomic<bool> warned_{false};
 };
