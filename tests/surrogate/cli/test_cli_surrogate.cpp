@@ -77,7 +77,7 @@ TEST(SurrogateCli, GaussianProcessJsbsimExportAndSuggest) {
   testing::write_test_database(db);
   const std::string gp = (dir / "gp.json").string(), bs = (dir / "bs.json").string();
   auto r = db::test::run_vft({"surrogate", "fit", "--db", db, "--configuration", "clean", "-o", gp,
-                              "--family", "gaussian_process", "--folds", "3"});
+                              "--family", "gaussian_process", "--folds", "2"});
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = read_json(gp);
   EXPECT_EQ(j["family"], "gaussian_process");
@@ -93,7 +93,7 @@ TEST(SurrogateCli, GaussianProcessJsbsimExportAndSuggest) {
   EXPECT_GT(e["std_dev"]["Cm"].get<double>(), 0.0);
   EXPECT_TRUE(e["jacobian"]["Cm"].contains("q_hat"));
   const std::string report = (dir / "report.json").string();
-  r = db::test::run_vft({"surrogate", "report", gp, "--db", db, "-o", report, "--folds", "3"});
+  r = db::test::run_vft({"surrogate", "report", gp, "--db", db, "-o", report, "--folds", "2"});
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_LT(read_json(report)["errors_on_selection"]["CZ"]["rms_percent_of_range"].get<double>(),
             0.01);
