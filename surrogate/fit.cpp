@@ -27,10 +27,6 @@ std::optional<ModelFamily> model_family_from_string(std::string_view s) {
 
 namespace {
 
-bool is_rate(AeroVariable v) {
-  return v == AeroVariable::p_hat || v == AeroVariable::q_hat || v == AeroVariable::r_hat;
-}
-
 // A linear residual sum_k w_k p_k - y over scalar parameter blocks (one per free coefficient).
 class LinearResidual final : public ceres::CostFunction {
  public:

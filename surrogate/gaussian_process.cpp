@@ -19,10 +19,6 @@ namespace {
 constexpr double kGpSqrt5 = 2.23606797749978969641;
 constexpr double kGpLog2Pi = 1.83787706640934548356;
 
-bool gp_is_rate(AeroVariable v) {
-  return v == AeroVariable::p_hat || v == AeroVariable::q_hat || v == AeroVariable::r_hat;
-}
-
 // The stationary kernel's value at squared scaled distance r2 (signal variance 1) and its
 // derivative with respect to r2 (finite at 0 for both kernels).
 struct KernelAt {
@@ -596,16 +592,7 @@ GaussianProcessAeroModel::GaussianProcessAeroModel(GaussianProcessModel model,
       source_(std::move(source)) {}
 
 AeroCoefficients GaussianProcessAeroModel::evaluate(const AeroInput& in) const {
-  const auto c = model_.evaluate(in);
-  AeroCoefficients r;
-  r.CX = c[0];
-  r.CY = c[1];
-  r.CZ = c[2];
-  r.Cl = c[3];
-  r.Cm = c[4];
-  r.Cn = c[5];
-  r.reference = reference_;
-  return r;
+  return to_aero_coefficients(model_.evaluate(in), reference_);
 }
 
 AeroJacobian GaussianProcessAeroModel::jacobian(const AeroInput& in) const {
@@ -823,7 +810,7 @@ GaussianProcessModel fit_gaussian_process(const ModelSpec& spec, const Dataset& 
     std::map<AeroVariable, std::vector<const TermSpec*>> rate_groups;
     for (const TermSpec& ts : spec.terms) {
       if (ts.coefficient != c) continue;
-      if (ts.multiplier && gp_is_rate(*ts.multiplier)) {
+      if (ts.multiplier && is_rate(*ts.multiplier)) {
         rate_groups[*ts.multiplier].push_back(&ts);
       } else {
         group.push_back(&ts);

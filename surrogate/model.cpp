@@ -79,6 +79,23 @@ int coefficient_index(std::string_view name) {
 
 bool is_lateral(int c) { return c == 1 || c == 3 || c == 5; }
 
+bool is_rate(AeroVariable v) {
+  return v == AeroVariable::p_hat || v == AeroVariable::q_hat || v == AeroVariable::r_hat;
+}
+
+AeroCoefficients to_aero_coefficients(const std::array<double, kCoefficientCount>& c,
+                                      const ReferenceGeometry& reference) {
+  AeroCoefficients r;
+  r.CX = c[0];
+  r.CY = c[1];
+  r.CZ = c[2];
+  r.Cl = c[3];
+  r.Cm = c[4];
+  r.Cn = c[5];
+  r.reference = reference;
+  return r;
+}
+
 bool is_antisymmetric(AeroVariable v) {
   return v == AeroVariable::beta || v == AeroVariable::p_hat || v == AeroVariable::r_hat ||
          v == AeroVariable::aileron || v == AeroVariable::rudder;
@@ -307,16 +324,7 @@ SurrogateAeroModel::SurrogateAeroModel(SurrogateModel model, ReferenceGeometry r
       source_(std::move(source)) {}
 
 AeroCoefficients SurrogateAeroModel::evaluate(const AeroInput& in) const {
-  const auto c = model_.evaluate(in);
-  AeroCoefficients r;
-  r.CX = c[0];
-  r.CY = c[1];
-  r.CZ = c[2];
-  r.Cl = c[3];
-  r.Cm = c[4];
-  r.Cn = c[5];
-  r.reference = reference_;
-  return r;
+  return to_aero_coefficients(model_.evaluate(in), reference_);
 }
 
 AeroJacobian SurrogateAeroModel::jacobian(const AeroInput& in) const {

@@ -30,6 +30,12 @@ bool is_lateral(int c);                        // CY, Cl, Cn: odd in beta for a 
 // Inputs that change sign in the mirror image of a symmetric aircraft: beta, p_hat, r_hat,
 // aileron, rudder.
 bool is_antisymmetric(AeroVariable v);
+// The nondimensional body rates p_hat, q_hat, r_hat: the multipliers of the rate terms.
+bool is_rate(AeroVariable v);
+// The six coefficients (CX, CY, CZ, Cl, Cm, Cn, as the models' evaluate() returns them) about
+// `reference`: what both AeroModel adapters (B-spline and Gaussian process) hand out.
+AeroCoefficients to_aero_coefficients(const std::array<double, kCoefficientCount>& c,
+                                      const ReferenceGeometry& reference);
 
 // How inputs are named in files (angles in degrees) and the factor from the SI value.
 std::string file_name(AeroVariable v);  // "alpha_deg", "mach", "p_hat", "elevator_deg", ...
