@@ -150,6 +150,21 @@ endif()
 file(GLOB SOLVER_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solver/mpi/*.cpp)
 vft_add_mpi_gtest(vft_solver_mpi_tests RANKS 1 2 SOURCES ${SOLVER_MPI_TEST_SOURCES}
   LIBS vft_solver)
+# solver/coupling: the external-control interface, its time loop and checkpoint, a user
+# controller in C built here as a shared library and loaded through the C ABI (unit, seconds).
+add_library(vft_test_pitch_controller MODULE
+  ${CMAKE_CURRENT_SOURCE_DIR}/solver/coupling/controller/pitch_controller.c)
+target_include_directories(vft_test_pitch_controller PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(vft_test_pitch_controller PRIVATE m)
+file(GLOB SOLVER_COUPLING_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/solver/coupling/*.cpp)
+vft_add_gtest(vft_solver_coupling_tests LABELS unit
+  SOURCES ${SOLVER_COUPLING_TEST_SOURCES} ${MPI_TEST_MAIN} LIBS vft_solver)
+if(TARGET vft_solver_coupling_tests)
+  add_dependencies(vft_solver_coupling_tests vft_test_pitch_controller)
+  target_compile_definitions(vft_solver_coupling_tests PRIVATE
+    VFT_TEST_CONTROLLER_PATH="$<TARGET_FILE:vft_test_pitch_controller>")
+endif()
 file(GLOB SOLVER_VALIDATION_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/solver/validation/*.cpp)
 if(SOLVER_VALIDATION_SOURCES)

@@ -1,5 +1,6 @@
 #include "solver/unsteady/dual_time.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -29,6 +30,18 @@ void DualTimeStepper::move_to(double t) {
   motion_->move(pose_, mesh_, grid_);
   solver_.discretization().update_geometry();
   solver_.discretization().set_grid_fluxes(&grid_);
+}
+
+void DualTimeStepper::restore_levels(std::span<const double> u_n, std::span<const double> u_nm1,
+                                     int steps) {
+  if (u_n.size() != u_n_.size() || u_nm1.size() != u_nm1_.size() || steps < 0) {
+    throw std::invalid_argument("dual time stepping: restored levels of the wrong size");
+  }
+  std::copy(u_n.begin(), u_n.end(), u_n_.begin());
+  std::copy(u_nm1.begin(), u_nm1.end(), u_nm1_.begin());
+  steps_ = steps;
+  std::copy(u_n_.begin(), u_n_.end(), solver_.state().begin());
+  if (law_) move_to(time());
 }
 
 StepRecord DualTimeStepper::step() {

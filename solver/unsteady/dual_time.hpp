@@ -11,6 +11,7 @@
 // volumes constant, so the geometric conservation law needs only closed grid fluxes; see
 // solver/motion/rigid_motion.hpp).
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,16 @@ class DualTimeStepper {
   [[nodiscard]] int steps() const noexcept { return steps_; }
   [[nodiscard]] const RigidPose& pose() const noexcept { return pose_; }
   [[nodiscard]] bool moving() const noexcept { return static_cast<bool>(law_); }
+
+  // The time levels a restart (or a repeated step of a predictor-corrector coupling,
+  // solver/coupling/coupled_time_loop.hpp) needs: owned values of U^n and U^(n-1).
+  [[nodiscard]] std::span<const double> level_n() const noexcept { return u_n_; }
+  [[nodiscard]] std::span<const double> level_nm1() const noexcept { return u_nm1_; }
+  // Continues from saved levels after `steps` steps: U^n and U^(n-1) (owned values, as
+  // level_n/level_nm1 gave them) are taken, the solver's owned state is set to U^n and a moving
+  // mesh is moved to its pose at t = steps dt (the motion law is asked again). Throws
+  // std::invalid_argument for levels of the wrong size or a negative step count.
+  void restore_levels(std::span<const double> u_n, std::span<const double> u_nm1, int steps);
 
  private:
   void move_to(double t);
