@@ -3,6 +3,10 @@
 add_library(vft_sweeps STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/fourier.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/forced_oscillation.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/static_sweep.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/static_sweep.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/coupled_flight.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/coupled_run.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/coupled_run_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/coupled_compare.cpp)
 vft_target_defaults(vft_sweeps)
 target_link_libraries(vft_sweeps PUBLIC vft_core vft_solver vft_flightsim vft_db)

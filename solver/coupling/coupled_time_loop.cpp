@@ -191,11 +191,13 @@ CoupledStepRecord CoupledTimeLoop::step() {
     u_nm1.assign(stepper_->level_nm1().begin(), stepper_->level_nm1().end());
   }
   run_cfd_step(r.output, r.cfd);
+  r.inner_iterations = r.cfd.inner_iterations;
   r.after = observe(stepper_->steps(), stepper_->time());
   for (int pass = 0; pass < spec_.corrector_passes; ++pass) {
     r.output = controller_.correct(now_, r.after, r.output);
     stepper_->restore_levels(u_n, u_nm1, steps_before);
     run_cfd_step(r.output, r.cfd);
+    r.inner_iterations += r.cfd.inner_iterations;
     r.after = observe(stepper_->steps(), stepper_->time());
     ++r.cfd_passes;
   }
@@ -208,6 +210,7 @@ void CoupledTimeLoop::write_checkpoint(const std::filesystem::path& path) const 
   const auto u_n = gather_owned(p_.dual, stepper_->level_n(), 5, n, p_.comm);
   const auto u_nm1 = gather_owned(p_.dual, stepper_->level_nm1(), 5, n, p_.comm);
   if (p_.rank != 0) return;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   auto tmp = path;
   tmp += ".tmp";
   {

@@ -31,10 +31,11 @@ struct CoupledLoopSpec {
 };
 
 struct CoupledStepRecord {
-  StepRecord cfd;           // of the last CFD pass of the step
-  int cfd_passes = 1;       // 1 + the corrector passes
-  ControllerOutput output;  // what the controller returned (after correction)
-  ControllerInput after;    // loads and summaries at t^(n+1)
+  StepRecord cfd;            // of the last CFD pass of the step
+  int cfd_passes = 1;        // 1 + the corrector passes
+  int inner_iterations = 0;  // of all the passes
+  ControllerOutput output;   // what the controller returned (after correction)
+  ControllerInput after;     // loads and summaries at t^(n+1)
 };
 
 class CoupledTimeLoop {

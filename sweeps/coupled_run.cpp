@@ -1,0 +1,242 @@
+#include "sweeps/coupled_run.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <ostream>
+#include <stdexcept>
+
+#include "core/atmosphere.hpp"
+#include "core/error.hpp"
+#include "flightsim/f16_models.hpp"
+#include "flightsim/flcs/flcs_factory.hpp"
+#include "flightsim/simulation/trimmed_start.hpp"
+#include "solver/coupling/coupled_time_loop.hpp"
+#include "solver/coupling/shared_library_controller.hpp"
+#include "solver/steady/run_case.hpp"
+#include "sweeps/coupled_flight.hpp"
+
+namespace vft::sweeps {
+namespace {
+
+InputError coupled_error(const solver::SolverCase& c, const std::string& key,
+                         const std::string& what) {
+  return InputError(SourceLocation{c.source.string(), std::nullopt, std::nullopt, key}, what);
+}
+
+void write_run_outputs(const solver::PreparedCase& p, CoupledRunResult& r,
+                       const std::vector<std::array<double, 4>>& steps_log,
+                       const std::filesystem::path& checkpoint) {
+  if (p.rank != 0) return;
+  const auto& dir = p.solver_case.output.directory;
+  std::filesystem::create_directories(dir);
+  r.history.write_hdf5(dir / "coupled.h5");
+  r.history.write_csv(dir / "coupled.csv");
+  std::ofstream log(dir / "coupled_steps.csv");
+  log << "step,time_s,inner_iterations,inner_drop_orders\n";
+  for (const auto& s : steps_log)
+    log << fmt::format("{},{:.9g},{},{:.3f}\n", s[0], s[1], s[2], s[3]);
+  r.outputs = {dir / "coupled.h5", dir / "coupled.csv", dir / "coupled_steps.csv", checkpoint};
+}
+
+// A user's controller from a shared library flies the mesh; the history is of what it saw.
+CoupledRunResult run_with_library(const CoupledRunSpec& spec, const solver::SolverCase& c,
+                                  MPI_Comm comm, std::ostream* progress) {
+  using namespace vft::solver;
+  const auto start = std::chrono::steady_clock::now();
+  const auto prepared = prepare_case(c, comm, progress);
+  PreparedCase& p = *prepared;
+  CoupledRunResult r;
+  r.ranks = p.ranks;
+  SteadySolver solver(p.dual, p.gas, p.setups, c.numerics, c.convergence, p.parallel);
+  solver.initialize_uniform(p.freestream);
+  const auto checkpoint = c.output.directory / "coupled_checkpoint.h5";
+  if (!spec.restart) r.steady_iterations = solver.run().iterations;
+  SharedLibraryController controller(spec.controller_library, spec.controller_options);
+  CoupledLoopSpec ls;
+  ls.time.time_step_s = spec.time_step_s;
+  ls.time.max_inner_iterations = spec.max_inner_iterations;
+  ls.time.inner_drop_orders = spec.inner_drop_orders;
+  ls.corrector_passes = spec.corrector_passes;
+  ls.inlet_marker = spec.inlet_marker;
+  ls.nozzle_marker = spec.nozzle_marker;
+  CoupledTimeLoop loop(p, solver, controller, ls);
+  if (spec.restart) loop.restore_checkpoint(checkpoint);
+  r.history = flightsim::TimeHistory({"time_s", "rotation_angle_rad", "force_x_N", "force_y_N",
+                                      "force_z_N", "moment_x_Nm", "moment_y_Nm", "moment_z_Nm"});
+  const auto row = [&](const ControllerInput& in) {
+    const Eigen::AngleAxisd a(in.pose.rotation);
+    r.history.append({in.time_s, a.angle(), in.total.force.x(), in.total.force.y(),
+                      in.total.force.z(), in.total.moment.x(), in.total.moment.y(),
+                      in.total.moment.z()});
+  };
+  row(loop.current());
+  const int total = static_cast<int>(std::llround(spec.duration_s / spec.time_step_s));
+  std::vector<std::array<double, 4>> steps_log;
+  while (loop.steps() < total) {
+    const auto rec = loop.step();
+    ++r.steps_this_run;
+    r.inner_iterations += rec.inner_iterations;
+    steps_log.push_back({static_cast<double>(rec.cfd.step), rec.cfd.time_s,
+                         static_cast<double>(rec.cfd.inner_iterations), rec.cfd.inner_drop_orders});
+    row(rec.after);
+  }
+  loop.write_checkpoint(checkpoint);
+  r.steps = loop.steps();
+  write_run_outputs(p, r, steps_log, checkpoint);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace
+
+CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCase& case_in,
+                             MPI_Comm comm, std::ostream* progress) {
+  using namespace vft::solver;
+  const auto start = std::chrono::steady_clock::now();
+  if (!(spec.time_step_s > 0) || !(spec.duration_s > 0)) {
+    throw coupled_error(case_in, "coupling.time_step_s",
+                        "the coupling time step and the duration must be > 0 s");
+  }
+  if (!spec.controller_library.empty()) return run_with_library(spec, case_in, comm, progress);
+
+  // The fast model, its trim and the FLCS initialized there.
+  std::unique_ptr<flightsim::AircraftModel> fast;
+  std::unique_ptr<flightsim::FlightControlSystem> flcs;
+  try {
+    fast = std::make_unique<flightsim::AircraftModel>(
+        flightsim::make_f16_aircraft(spec.aero, spec.engine, spec.xcg));
+    flcs = flightsim::make_flcs(spec.flcs);
+  } catch (const std::invalid_argument& e) {
+    throw coupled_error(case_in, "flight", e.what());
+  }
+  const AtmosphereState air = standard_atmosphere(spec.altitude_m);
+  trim::TrimTarget target;
+  target.airspeed_m_s = spec.mach * air.speed_of_sound_m_s;
+  target.altitude_m = spec.altitude_m;
+  const flightsim::TrimmedStart trimmed = flightsim::trimmed_start(*fast, *flcs, target);
+  // The maneuver is built now (an unknown one is the user's error before any CFD runs).
+  const flightsim::PilotInputs trim_pilot = trimmed.pilot;
+  const auto make_pilot = [&spec, trim_pilot] {
+    return flightsim::make_maneuver(spec.maneuver, spec.maneuver_parameters, trim_pilot);
+  };
+  try {
+    (void)make_pilot();
+  } catch (const std::invalid_argument& e) {
+    throw coupled_error(case_in, "flight.maneuver", e.what());
+  }
+  const flightsim::AircraftOutputs y0 = fast->outputs(trimmed.state, flightsim::SurfaceCommands{});
+
+  // The CFD case at the trimmed condition.
+  SolverCase c = case_in;
+  c.flow.mach = spec.mach;
+  c.flow.alpha_deg = y0.alpha_rad * 180.0 / std::numbers::pi;
+  c.flow.beta_deg = y0.beta_rad * 180.0 / std::numbers::pi;
+  c.flow.pressure_Pa = air.pressure_Pa;
+  c.flow.temperature_K = air.temperature_K;
+  const auto prepared = prepare_case(c, comm, progress);
+  PreparedCase& p = *prepared;
+  std::ostream* out = p.rank == 0 ? progress : nullptr;
+
+  CoupledRunResult r;
+  r.ranks = p.ranks;
+  r.trim_alpha_rad = y0.alpha_rad;
+  r.trim_elevator_rad = trimmed.trim.controls.elevator_rad;
+  r.trim_throttle = trimmed.trim.controls.throttle;
+
+  SteadySolver solver(p.dual, p.gas, p.setups, p.solver_case.numerics, p.solver_case.convergence,
+                      p.parallel);
+  solver.initialize_uniform(p.freestream);
+  const auto checkpoint = p.solver_case.output.directory / "coupled_checkpoint.h5";
+  if (!spec.restart) {
+    const auto steady_start = std::chrono::steady_clock::now();
+    const auto steady = solver.run();
+    r.steady_iterations = steady.iterations;
+    r.steady_wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - steady_start).count();
+    if (out) {
+      *out << fmt::format(
+          "steady start at the trim (alpha {:.3f} deg): {} iterations, {:.2f} "
+          "orders ({})\n",
+          c.flow.alpha_deg, steady.iterations, steady.residual_drop_orders, name(steady.reason));
+    }
+  }
+
+  // The coupled aerodynamics and the aircraft that flies them.
+  ReferenceGeometry at_cg = fast->parts().aero->reference();
+  at_cg.moment_reference_m = fast->cg_m();
+  auto aero = std::make_shared<CoupledAero>(fast->parts().aero, at_cg, spec.control_increments,
+                                            ControlDeflections{});
+  flightsim::AircraftParts parts = fast->parts();
+  parts.aero = aero;
+  const flightsim::AircraftModel flown(parts, fast->rigid_body(), fast->cg_m());
+
+  CoupledFlightSpec fs;
+  fs.mesh_axes = c.mesh_axes;
+  fs.moment_reference_mesh_m = c.reference.moment_reference_m;
+  fs.cg_mesh_m = spec.cg_mesh_m ? Eigen::Vector3d((*spec.cg_mesh_m)[0], (*spec.cg_mesh_m)[1],
+                                                  (*spec.cg_mesh_m)[2])
+                                : c.reference.moment_reference_m;
+  fs.case_reference = c.reference;
+  const auto& v = p.freestream.velocity;
+  fs.freestream_dynamic_pressure_Pa =
+      0.5 * p.freestream.rho * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  fs.integration_step_s = spec.integration_step_s;
+  CoupledFlightController controller(flown, aero, *flcs, make_pilot, trimmed.state, fs);
+
+  CoupledLoopSpec ls;
+  ls.time.time_step_s = spec.time_step_s;
+  ls.time.max_inner_iterations = spec.max_inner_iterations;
+  ls.time.inner_drop_orders = spec.inner_drop_orders;
+  ls.corrector_passes = spec.corrector_passes;
+  ls.inlet_marker = spec.inlet_marker;
+  ls.nozzle_marker = spec.nozzle_marker;
+  CoupledTimeLoop loop(p, solver, controller, ls);
+  if (spec.restart) {
+    loop.restore_checkpoint(checkpoint);
+    if (out)
+      *out << fmt::format("restarted from {} at step {}\n", checkpoint.string(), loop.steps());
+  }
+
+  const int total = static_cast<int>(std::llround(spec.duration_s / spec.time_step_s));
+  std::vector<std::array<double, 4>> steps_log;  // step, time, inner iterations, drop
+  while (loop.steps() < total) {
+    const auto rec = loop.step();
+    ++r.steps_this_run;
+    r.inner_iterations += rec.inner_iterations;
+    steps_log.push_back({static_cast<double>(rec.cfd.step), rec.cfd.time_s,
+                         static_cast<double>(rec.cfd.inner_iterations), rec.cfd.inner_drop_orders});
+    if (out) {
+      const auto& h = controller.history();
+      const std::size_t last = h.rows() - 1;
+      *out << fmt::format(
+          "step {:5d}  t {:.4f} s  alpha {:+.3f} deg  q {:+.4f} rad/s  nz {:+.3f}  CFD Cm "
+          "{:+.5f}  inner {:3d} ({:.2f} orders)\n",
+          rec.cfd.step, rec.cfd.time_s,
+          h.at(last, h.column_index("alpha_rad")) * 180.0 / std::numbers::pi,
+          h.at(last, h.column_index("q_rad_s")), h.at(last, h.column_index("nz_g")),
+          h.at(last, h.column_index("CFD_Cm")), rec.cfd.inner_iterations,
+          rec.cfd.inner_drop_orders);
+      out->flush();
+    }
+    const bool stopping = spec.stop_after_steps > 0 && r.steps_this_run >= spec.stop_after_steps;
+    if ((spec.checkpoint_every > 0 && loop.steps() % spec.checkpoint_every == 0) || stopping ||
+        loop.steps() == total) {
+      loop.write_checkpoint(checkpoint);
+    }
+    if (stopping) break;
+  }
+  r.steps = loop.steps();
+  // The last instant's row (the loads after the last step).
+  controller.observe(loop.current());
+  r.history = controller.history();
+  write_run_outputs(p, r, steps_log, checkpoint);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace vft::sweeps

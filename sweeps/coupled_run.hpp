@@ -1,0 +1,76 @@
+#pragma once
+// A coupled virtual flight test: the aircraft flies in the CFD under its own loads. The fast
+// model (flightsim's F-16 aero and engine tables) trims the aircraft at the run's Mach and
+// altitude; the CFD case is set to that condition (Mach, alpha, beta, p and T of the US
+// Standard Atmosphere) and converged steady; the FLCS is initialized at the trim; then the
+// coupled time loop (solver/coupling/coupled_time_loop.hpp) advances the CFD and the 6-DoF +
+// FLCS + pilot + engine (sweeps/coupled_flight.hpp) together, step by step. Outputs in the
+// case's output directory: coupled.h5 (/time_history, one dataset per column with units, the
+// columns of `vft sim` plus the CFD's own coefficients) and coupled.csv, coupled_steps.csv
+// (inner iterations per step), the checkpoint coupled_checkpoint.h5 (every checkpoint_every
+// steps and at the end).
+#include <mpi.h>
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flightsim/pilot/pilot_model.hpp"
+#include "flightsim/simulation/time_history.hpp"
+#include "solver/case/case_file.hpp"
+
+namespace vft::sweeps {
+
+struct CoupledRunSpec {
+  // The flight.
+  double mach = 0.5;
+  double altitude_m = 3000.0;
+  std::string maneuver = "pitch_doublet";  // a built-in maneuver (vft sim --list-maneuvers)
+  flightsim::ManeuverParameters maneuver_parameters;
+  std::string flcs = "f16";            // f16 | lqr | none
+  std::string aero = "stevens_lewis";  // the fast model: trim and control increments
+  std::string engine = "stevens_lewis";
+  double xcg = 0.35;
+  // The coupling.
+  double duration_s = 1.0;
+  double time_step_s = 0.01;
+  int corrector_passes = 0;  // 0: loose; 1: predictor-corrector
+  bool control_increments = true;
+  double integration_step_s = 1.0 / 200.0;
+  int max_inner_iterations = 30;
+  double inner_drop_orders = 3.0;
+  std::optional<std::array<double, 3>> cg_mesh_m;  // default: the case's moment reference
+  int checkpoint_every = 0;                        // steps; 0: only at the end
+  bool restart = false;  // continue from the output directory's coupled_checkpoint.h5
+  // Stop after this many steps of the run (a test interrupting it); 0: run to the end.
+  int stop_after_steps = 0;
+  std::string inlet_marker, nozzle_marker;  // engine boundaries (optional)
+  // A user's controller (a shared library with the C ABI of solver/coupling/vft_controller.h)
+  // flies the mesh instead of flightsim: the case's flow is taken as given (no trim) and the
+  // history holds the loads the controller saw (coupled.csv: time, pose, total force and
+  // moment). Empty: flightsim flies.
+  std::string controller_library;
+  std::string controller_options;
+};
+
+struct CoupledRunResult {
+  flightsim::TimeHistory history{std::vector<std::string>{"time_s"}};
+  int steps = 0;  // done in all, with those before a restart
+  int steps_this_run = 0;
+  long long inner_iterations = 0;  // this run
+  int steady_iterations = 0;
+  double trim_alpha_rad = 0, trim_elevator_rad = 0, trim_throttle = 0;
+  double wall_s = 0;
+  double steady_wall_s = 0;  // of the steady start
+  int ranks = 1;
+  std::vector<std::filesystem::path> outputs;
+};
+
+// Collective over comm. InputError for a bad spec (unknown maneuver, FLCS, model) naming the
+// key; std::runtime_error when the trim fails.
+CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCase& solver_case,
+                             MPI_Comm comm, std::ostream* progress);
+
+}  // namespace vft::sweeps

@@ -1,0 +1,58 @@
+#include "sweeps/coupled_run_file.hpp"
+
+#include "core/toml_reader.hpp"
+
+namespace vft::sweeps {
+
+CoupledRunSpec read_coupled_run_file(const std::filesystem::path& path) {
+  const TomlDocument doc = TomlDocument::parse_file(path);
+  const TomlTable root = doc.root();
+  CoupledRunSpec s;
+  // [flight] is what flightsim flies; a [controller] library flies the mesh without it.
+  if (!root.contains("flight") && !root.contains("controller")) {
+    throw root.error("expected a [flight] table (or a [controller] library)");
+  }
+  if (const auto flight = root.optional_table("flight")) {
+    s.mach = flight->number("mach", NumberBounds::closed(0.05, 0.95));
+    s.altitude_m = flight->number_or("altitude_m", s.altitude_m, NumberBounds::closed(-500, 20000));
+    s.maneuver = flight->string_or("maneuver", s.maneuver);
+    if (const auto p = flight->optional_table("maneuver_parameters")) {
+      for (const auto& key : p->keys()) s.maneuver_parameters[key] = p->number(key);
+    }
+    s.flcs = flight->choice_or("flcs", {"f16", "lqr", "none"}, s.flcs);
+    s.aero = flight->string_or("aero", s.aero);
+    s.engine = flight->string_or("engine", s.engine);
+    s.xcg = flight->number_or("xcg", s.xcg, NumberBounds::closed(0.1, 0.6));
+  }
+  if (const auto c = root.optional_table("coupling")) {
+    s.duration_s = c->number_or("duration_s", s.duration_s, NumberBounds::positive());
+    s.time_step_s = c->number_or("time_step_s", s.time_step_s, NumberBounds::closed(1e-5, 0.1));
+    s.corrector_passes =
+        static_cast<int>(c->integer_or("corrector_passes", 0, NumberBounds::closed(0, 5)));
+    s.control_increments = c->boolean_or("control_increments", s.control_increments);
+    s.integration_step_s =
+        c->number_or("integration_step_s", s.integration_step_s, NumberBounds::closed(1e-5, 0.1));
+    s.max_inner_iterations = static_cast<int>(c->integer_or(
+        "max_inner_iterations", s.max_inner_iterations, NumberBounds::closed(1, 500)));
+    s.inner_drop_orders =
+        c->number_or("inner_drop_orders", s.inner_drop_orders, NumberBounds::closed(0.5, 12));
+    if (const auto cg = c->optional_number_array("cg_mesh_m", 3)) {
+      s.cg_mesh_m = std::array<double, 3>{(*cg)[0], (*cg)[1], (*cg)[2]};
+    }
+    s.checkpoint_every =
+        static_cast<int>(c->integer_or("checkpoint_every", 0, NumberBounds::nonnegative()));
+    s.restart = c->boolean_or("restart", false);
+    s.inlet_marker = c->string_or("inlet_marker", "");
+    s.nozzle_marker = c->string_or("nozzle_marker", "");
+  }
+  if (const auto c = root.optional_table("controller")) {
+    s.controller_library = c->string("library");
+    const std::filesystem::path lib(s.controller_library);
+    if (lib.is_relative()) s.controller_library = (path.parent_path() / lib).string();
+    s.controller_options = c->string_or("options", "");
+  }
+  doc.reject_unknown_keys();
+  return s;
+}
+
+}  // namespace vft::sweeps
