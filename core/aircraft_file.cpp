@@ -111,9 +111,18 @@ AirfoilSpec read_airfoil(const TomlTable& t, const std::filesystem::path& file) 
     if (digits.rfind("NACA ", 0) == 0) digits = digits.substr(5);
     const bool all_digits =
         !digits.empty() && digits.find_first_not_of("0123456789") == std::string::npos;
+    // 64A-series: "64A" then the design lift coefficient in tenths and the thickness in percent.
+    const bool six_a = digits.size() == 6 && digits.compare(0, 3, "64A") == 0 &&
+                       digits.find_first_not_of("0123456789", 3) == std::string::npos &&
+                       digits.substr(4) != "00";
+    if (six_a) {
+      a.naca = digits;
+      return a;
+    }
     if (!all_digits || (digits.size() != 4 && digits.size() != 5)) {
-      throw t.error("airfoil", fmt::format("expected a NACA 4-digit or 5-digit section such as "
-                                           "\"NACA 0004\" or \"NACA 23012\", got \"{}\"",
+      throw t.error("airfoil", fmt::format("expected a NACA 4-digit, 5-digit or 64A-series section "
+                                           "such as \"NACA 0004\", \"NACA 23012\" or "
+                                           "\"NACA 64A204\", got \"{}\"",
                                            *naca));
     }
     if (digits.size() == 5 &&

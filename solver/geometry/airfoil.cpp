@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "solver/geometry/geometry_error.hpp"
+#include "solver/geometry/naca6a.hpp"
 
 namespace vft::solver::geometry {
 namespace {
@@ -23,8 +24,17 @@ double naca_thickness(double t, double x) {
           0.1036 * x * x * x * x);
 }
 
+// The 6A-series sections' mean line (naca6a.hpp).
+constexpr double kSixASeriesMeanLineA = 0.8;
+
+// Half thickness at x for the section `d` of thickness ratio t.
+double section_half_thickness(const std::string& d, double t, double x) {
+  return is_naca_64a(d) ? naca_64a_half_thickness(t, x) : naca_thickness(t, x);
+}
+
 // Mean line z and slope dz/dx.
 std::array<double, 2> naca_camber(const std::string& d, double x) {
+  if (is_naca_64a(d)) return a_series_mean_line(kSixASeriesMeanLineA, digit(d, 3) / 10, x);
   if (d.size() == 4) {
     const double m = digit(d, 0) / 100;
     const double p = digit(d, 1) / 10;
@@ -58,12 +68,13 @@ double interpolate(const std::vector<std::array<double, 2>>& pts, double x) {
 }
 
 void check_digits(const std::string& d) {
+  if (is_naca_64a(d)) return;
   const bool ok = (d.size() == 4 ||
                    (d.size() == 5 && d[0] == '2' && d[2] == '0' && d[1] >= '1' && d[1] <= '5')) &&
                   d.find_first_not_of("0123456789") == std::string::npos;
   if (!ok || std::stoi(d.substr(d.size() - 2)) == 0) {
-    throw std::invalid_argument("airfoil: expected NACA 4-digit or 2x0TT 5-digit digits, got '" +
-                                d + "'");
+    throw std::invalid_argument(
+        "airfoil: expected NACA 4-digit, 2x0TT 5-digit or 64ACTT digits, got '" + d + "'");
   }
 }
 
@@ -108,7 +119,7 @@ AirfoilSection read_coordinates(const std::filesystem::path& file) {
 std::array<double, 2> naca_point(const std::string& digits, double beta, int side) {
   const double x = 0.5 * (1 - std::cos(beta));
   const double t = std::stoi(digits.substr(digits.size() - 2)) / 100.0;
-  const double yt = naca_thickness(t, x);
+  const double yt = section_half_thickness(digits, t, x);
   const auto [zc, slope] = naca_camber(digits, x);
   const double theta = std::atan(slope);
   return {x - side * yt * std::sin(theta), zc + side * yt * std::cos(theta)};
