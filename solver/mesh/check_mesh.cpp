@@ -51,10 +51,6 @@ std::unordered_map<FaceKey, FaceKey, FaceKeyHash> cell_face_index(const Mesh& me
   return index;
 }
 
-[[noreturn]] void fail(const Mesh& mesh, const std::string& key, const std::string& problem) {
-  throw InputError(SourceLocation{mesh.source, std::nullopt, std::nullopt, key}, problem);
-}
-
 std::string node_list(std::span<const NodeIndex> nodes) {
   return fmt::format("{}", fmt::join(nodes, " "));
 }
@@ -63,71 +59,78 @@ std::string node_list(std::span<const NodeIndex> nodes) {
 
 void check_mesh(const Mesh& mesh) {
   if (mesh.dimension != 2 && mesh.dimension != 3) {
-    fail(mesh, "", fmt::format("expected a 2-D or 3-D mesh, got dimension {}", mesh.dimension));
+    fail_mesh_input(mesh, "",
+                    fmt::format("expected a 2-D or 3-D mesh, got dimension {}", mesh.dimension));
   }
   const auto nodes = static_cast<NodeIndex>(mesh.node_count());
   if (mesh.dimension == 2) {
     for (std::size_t n = 0; n < mesh.node_count(); ++n) {
       if (mesh.nodes[n][2] != 0.0) {
-        fail(mesh, "",
-             fmt::format("node {} of a 2-D mesh has z = {}, expected 0", n, mesh.nodes[n][2]));
+        fail_mesh_input(
+            mesh, "",
+            fmt::format("node {} of a 2-D mesh has z = {}, expected 0", n, mesh.nodes[n][2]));
       }
     }
   }
   for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
     const CellType type = mesh.cell_types[c];
     if (cell_dimension(type) != mesh.dimension) {
-      fail(
+      fail_mesh_input(
           mesh, "",
           fmt::format("cell {} is a {}, not a cell of a {}-D mesh", c, name(type), mesh.dimension));
     }
     const auto cell = mesh.cell(c);
     if (static_cast<int>(cell.size()) != node_count(type)) {
-      fail(mesh, "",
-           fmt::format("cell {} ({}) has {} nodes, expected {}", c, name(type), cell.size(),
-                       node_count(type)));
+      fail_mesh_input(mesh, "",
+                      fmt::format("cell {} ({}) has {} nodes, expected {}", c, name(type),
+                                  cell.size(), node_count(type)));
     }
     for (const NodeIndex n : cell) {
       if (n < 0 || n >= nodes) {
-        fail(mesh, "",
-             fmt::format("cell {} ({}) refers to node {}, outside [0, {})", c, name(type), n,
-                         nodes));
+        fail_mesh_input(mesh, "",
+                        fmt::format("cell {} ({}) refers to node {}, outside [0, {})", c,
+                                    name(type), n, nodes));
       }
     }
     const double volume = cell_volume(mesh, c);
     if (!(volume > 0.0)) {
-      fail(mesh, "",
-           fmt::format("cell {} ({}, nodes {}) has volume {:.6g}: expected a positive volume "
-                       "(inverted or degenerate cell)",
-                       c, name(type), node_list(cell), volume));
+      fail_mesh_input(
+          mesh, "",
+          fmt::format("cell {} ({}, nodes {}) has volume {:.6g}: expected a positive volume "
+                      "(inverted or degenerate cell)",
+                      c, name(type), node_list(cell), volume));
     }
   }
   std::set<std::string> names;
   const auto faces = cell_face_index(mesh);
   for (const auto& marker : mesh.markers) {
-    if (marker.name.empty()) fail(mesh, "", "a boundary marker has no name");
+    if (marker.name.empty()) fail_mesh_input(mesh, "", "a boundary marker has no name");
     if (!names.insert(marker.name).second) {
-      fail(mesh, marker.name, "two boundary markers have this name; expected unique names");
+      fail_mesh_input(mesh, marker.name,
+                      "two boundary markers have this name; expected unique names");
     }
-    if (marker.face_count() == 0) fail(mesh, marker.name, "the boundary marker has no faces");
+    if (marker.face_count() == 0)
+      fail_mesh_input(mesh, marker.name, "the boundary marker has no faces");
     for (std::size_t f = 0; f < marker.face_count(); ++f) {
       const FaceType type = marker.face_types[f];
       const auto face = marker.face(f);
       const bool fits = mesh.dimension == 2 ? type == FaceType::line : type != FaceType::line;
       if (!fits || static_cast<int>(face.size()) != node_count(type)) {
-        fail(mesh, marker.name,
-             fmt::format("face {} is a {} of {} nodes, not a boundary face of a {}-D mesh", f,
-                         name(type), face.size(), mesh.dimension));
+        fail_mesh_input(
+            mesh, marker.name,
+            fmt::format("face {} is a {} of {} nodes, not a boundary face of a {}-D mesh", f,
+                        name(type), face.size(), mesh.dimension));
       }
       for (const NodeIndex n : face) {
         if (n < 0 || n >= nodes) {
-          fail(mesh, marker.name,
-               fmt::format("face {} refers to node {}, outside [0, {})", f, n, nodes));
+          fail_mesh_input(mesh, marker.name,
+                          fmt::format("face {} refers to node {}, outside [0, {})", f, n, nodes));
         }
       }
       if (faces.find(make_key(face)) == faces.end()) {
-        fail(mesh, marker.name,
-             fmt::format("face {} (nodes {}) is no face of any cell", f, node_list(face)));
+        fail_mesh_input(
+            mesh, marker.name,
+            fmt::format("face {} (nodes {}) is no face of any cell", f, node_list(face)));
       }
     }
   }
@@ -142,13 +145,18 @@ void orient_markers_outward(Mesh& mesh) {
       const std::span<const NodeIndex> face(marker.face_nodes.data() + begin, end - begin);
       const auto it = faces.find(make_key(face));
       if (it == faces.end()) {
-        fail(mesh, marker.name,
-             fmt::format("face {} (nodes {}) is no face of any cell", f, node_list(face)));
+        fail_mesh_input(
+            mesh, marker.name,
+            fmt::format("face {} (nodes {}) is no face of any cell", f, node_list(face)));
       }
       std::copy(it->second.begin(), it->second.begin() + static_cast<std::ptrdiff_t>(end - begin),
                 marker.face_nodes.begin() + static_cast<std::ptrdiff_t>(begin));
     }
   }
+}
+
+void fail_mesh_input(const Mesh& mesh, const std::string& key, const std::string& problem) {
+  throw InputError(SourceLocation{mesh.source, std::nullopt, std::nullopt, key}, problem);
 }
 
 }  // namespace vft::solver

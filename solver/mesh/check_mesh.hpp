@@ -1,5 +1,7 @@
 #pragma once
 // Consistency of a mesh as every reader leaves it and as the dual mesh needs it.
+#include <string>
+
 #include "solver/mesh/mesh.hpp"
 
 namespace vft::solver {
@@ -15,5 +17,10 @@ void check_mesh(const Mesh& mesh);
 // as cell_faces() lists them), so that downstream code can rely on outward boundary faces
 // whatever convention the file used. Throws vft::InputError for a face that matches no cell face.
 void orient_markers_outward(Mesh& mesh);
+
+// Throws the InputError of a mesh that cannot be used: the mesh's file, the key (marker or
+// entity) and what is wrong. The mesh checks and the mesh transformations report this way.
+[[noreturn]] void fail_mesh_input(const Mesh& mesh, const std::string& key,
+                                  const std::string& problem);
 
 }  // namespace vft::solver

@@ -9,31 +9,27 @@
 #include "solver/mesh/check_mesh.hpp"
 
 namespace vft::solver {
-namespace {
-
-[[noreturn]] void fail(const Mesh& mesh, const std::string& key, const std::string& problem) {
-  throw InputError(SourceLocation{mesh.source, std::nullopt, std::nullopt, key}, problem);
-}
-
-}  // namespace
-
 Mesh extrude_2d(const Mesh& mesh, double thickness, std::string front, std::string back) {
   if (mesh.dimension != 2) {
-    fail(mesh, "",
-         fmt::format("only a 2-D mesh can be extruded, this one has dimension {}", mesh.dimension));
+    fail_mesh_input(
+        mesh, "",
+        fmt::format("only a 2-D mesh can be extruded, this one has dimension {}", mesh.dimension));
   }
   if (!(thickness > 0.0) || !std::isfinite(thickness)) {
-    fail(mesh, "thickness", fmt::format("expected a positive thickness, got {}", thickness));
+    fail_mesh_input(mesh, "thickness",
+                    fmt::format("expected a positive thickness, got {}", thickness));
   }
   for (const std::string* name : {&front, &back}) {
-    if (name->empty()) fail(mesh, "", "the symmetry-plane marker names must not be empty");
+    if (name->empty())
+      fail_mesh_input(mesh, "", "the symmetry-plane marker names must not be empty");
     if (mesh.find_marker(*name) != nullptr) {
-      fail(mesh, *name,
-           "the 2-D mesh already has a marker of this name; choose another name for "
-           "the symmetry plane");
+      fail_mesh_input(mesh, *name,
+                      "the 2-D mesh already has a marker of this name; choose another name for "
+                      "the symmetry plane");
     }
   }
-  if (front == back) fail(mesh, front, "the front and back markers need different names");
+  if (front == back)
+    fail_mesh_input(mesh, front, "the front and back markers need different names");
 
   Mesh out;
   out.dimension = 3;

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "solver/parallel/mpi_call.hpp"
 #include "solver/parallel/partition.hpp"
 
 namespace vft::solver {
@@ -20,11 +21,8 @@ constexpr int kIntegersTag = 9101;
 constexpr int kRealsTag = 9102;
 constexpr int kBytesTag = 9103;
 
-void check_mpi(int status, const char* call) {
-  if (status != MPI_SUCCESS) {
-    throw std::runtime_error(
-        fmt::format("distribute_mesh: {} failed (MPI error {})", call, status));
-  }
+void check_distribute_mpi(int status, const char* call) {
+  check_mpi_call(status, "distribute_mesh", call);
 }
 
 int message_count(std::size_t size) {
@@ -296,24 +294,26 @@ LocalMesh unpack(const Packed& p, const Mesh& shape) {
 
 void send_part(const LocalMesh& local, int to, MPI_Comm comm) {
   const Packed p = pack(local);
-  check_mpi(MPI_Send(p.integers.data(), message_count(p.integers.size()), MPI_INT64_T, to,
-                     kIntegersTag, comm),
-            "MPI_Send");
-  check_mpi(
+  check_distribute_mpi(MPI_Send(p.integers.data(), message_count(p.integers.size()), MPI_INT64_T,
+                                to, kIntegersTag, comm),
+                       "MPI_Send");
+  check_distribute_mpi(
       MPI_Send(p.reals.data(), message_count(p.reals.size()), MPI_DOUBLE, to, kRealsTag, comm),
       "MPI_Send");
-  check_mpi(MPI_Send(p.bytes.data(), message_count(p.bytes.size()), MPI_BYTE, to, kBytesTag, comm),
-            "MPI_Send");
+  check_distribute_mpi(
+      MPI_Send(p.bytes.data(), message_count(p.bytes.size()), MPI_BYTE, to, kBytesTag, comm),
+      "MPI_Send");
 }
 
 template <typename T>
 std::vector<T> receive(int from, int tag, MPI_Datatype type, MPI_Comm comm) {
   MPI_Status status;
-  check_mpi(MPI_Probe(from, tag, comm, &status), "MPI_Probe");
+  check_distribute_mpi(MPI_Probe(from, tag, comm, &status), "MPI_Probe");
   int count = 0;
-  check_mpi(MPI_Get_count(&status, type, &count), "MPI_Get_count");
+  check_distribute_mpi(MPI_Get_count(&status, type, &count), "MPI_Get_count");
   std::vector<T> data(static_cast<std::size_t>(count));
-  check_mpi(MPI_Recv(data.data(), count, type, from, tag, comm, MPI_STATUS_IGNORE), "MPI_Recv");
+  check_distribute_mpi(MPI_Recv(data.data(), count, type, from, tag, comm, MPI_STATUS_IGNORE),
+                       "MPI_Recv");
   return data;
 }
 
@@ -327,15 +327,16 @@ struct Shape {
 
 void broadcast_string(std::string& text, int root, MPI_Comm comm) {
   auto size = static_cast<std::int64_t>(text.size());
-  check_mpi(MPI_Bcast(&size, 1, MPI_INT64_T, root, comm), "MPI_Bcast");
+  check_distribute_mpi(MPI_Bcast(&size, 1, MPI_INT64_T, root, comm), "MPI_Bcast");
   text.resize(static_cast<std::size_t>(size));
-  check_mpi(MPI_Bcast(text.data(), message_count(text.size()), MPI_CHAR, root, comm), "MPI_Bcast");
+  check_distribute_mpi(MPI_Bcast(text.data(), message_count(text.size()), MPI_CHAR, root, comm),
+                       "MPI_Bcast");
 }
 
 void broadcast_shape(Shape& shape, int root, MPI_Comm comm) {
   std::int64_t header[3] = {shape.failed ? 1 : 0, shape.mesh.dimension,
                             static_cast<std::int64_t>(shape.mesh.markers.size())};
-  check_mpi(MPI_Bcast(header, 3, MPI_INT64_T, root, comm), "MPI_Bcast");
+  check_distribute_mpi(MPI_Bcast(header, 3, MPI_INT64_T, root, comm), "MPI_Bcast");
   shape.failed = header[0] != 0;
   shape.mesh.dimension = static_cast<int>(header[1]);
   broadcast_string(shape.error, root, comm);
@@ -349,8 +350,8 @@ void broadcast_shape(Shape& shape, int root, MPI_Comm comm) {
 LocalMesh distribute_mesh(const Mesh& global, MPI_Comm comm, int root) {
   int rank = 0;
   int size = 1;
-  check_mpi(MPI_Comm_rank(comm, &rank), "MPI_Comm_rank");
-  check_mpi(MPI_Comm_size(comm, &size), "MPI_Comm_size");
+  check_distribute_mpi(MPI_Comm_rank(comm, &rank), "MPI_Comm_rank");
+  check_distribute_mpi(MPI_Comm_size(comm, &size), "MPI_Comm_size");
   if (root < 0 || root >= size) {
     throw std::invalid_argument(
         fmt::format("distribute_mesh: root {} not in 0 .. {}", root, size - 1));

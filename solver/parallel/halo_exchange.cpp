@@ -7,14 +7,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "solver/parallel/mpi_call.hpp"
+
 namespace vft::solver {
 namespace {
 
-void check_mpi(int status, const char* call) {
-  if (status != MPI_SUCCESS) {
-    throw std::runtime_error(fmt::format("halo exchange: {} failed (MPI error {})", call, status));
-  }
-}
+void check_halo_mpi(int status, const char* call) { check_mpi_call(status, "halo exchange", call); }
 
 }  // namespace
 
@@ -66,9 +64,9 @@ void HaloExchange::start(std::span<double> values, int width) {
       throw std::runtime_error("halo exchange: message larger than MPI's int count");
     }
     recv_buffers_[r].resize(std::max(recv_buffers_[r].size(), count));
-    check_mpi(MPI_Irecv(recv_buffers_[r].data(), static_cast<int>(count), MPI_DOUBLE,
-                        pattern_.ranks[r], tag_, comm_, &requests_[r]),
-              "MPI_Irecv");
+    check_halo_mpi(MPI_Irecv(recv_buffers_[r].data(), static_cast<int>(count), MPI_DOUBLE,
+                             pattern_.ranks[r], tag_, comm_, &requests_[r]),
+                   "MPI_Irecv");
   }
   for (std::size_t r = 0; r < k; ++r) {
     const auto& nodes = pattern_.send[r];
@@ -82,9 +80,9 @@ void HaloExchange::start(std::span<double> values, int width) {
       const double* from = values.data() + static_cast<std::size_t>(nodes[s]) * w;
       std::copy(from, from + w, buffer.data() + s * w);
     }
-    check_mpi(MPI_Isend(buffer.data(), static_cast<int>(count), MPI_DOUBLE, pattern_.ranks[r], tag_,
-                        comm_, &requests_[k + r]),
-              "MPI_Isend");
+    check_halo_mpi(MPI_Isend(buffer.data(), static_cast<int>(count), MPI_DOUBLE, pattern_.ranks[r],
+                             tag_, comm_, &requests_[k + r]),
+                   "MPI_Isend");
   }
   in_flight_ = true;
 }
@@ -92,8 +90,9 @@ void HaloExchange::start(std::span<double> values, int width) {
 void HaloExchange::finish() {
   if (!in_flight_) throw std::logic_error("halo exchange: finish() without start()");
   in_flight_ = false;
-  check_mpi(MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE),
-            "MPI_Waitall");
+  check_halo_mpi(
+      MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE),
+      "MPI_Waitall");
   const auto w = static_cast<std::size_t>(width_);
   for (std::size_t r = 0; r < pattern_.ranks.size(); ++r) {
     const auto& nodes = pattern_.recv[r];
