@@ -9,6 +9,7 @@ add_library(vft_surrogate STATIC
   jsbsim_export.cpp
   database_source.cpp
   spec.cpp
+  store_increments.cpp
   suggest.cpp)
 vft_target_defaults(vft_surrogate)
 target_link_libraries(vft_surrogate PUBLIC vft_core vft_db nlohmann_json::nlohmann_json

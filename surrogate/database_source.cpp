@@ -1,9 +1,14 @@
 #include "surrogate/database_source.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <map>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "surrogate/store_increments.hpp"
 
 namespace vft::surrogate {
 
@@ -94,6 +99,47 @@ DatabaseData dataset_from_database(db::Database& database, db::QueryFilter filte
   out.description = fmt::format("aircraft {}, configuration {}, loadout {}, component {}",
                                 filter.aircraft.value_or("*"), filter.configuration.value_or("*"),
                                 filter.loadout.value_or("*"), filter.component);
+  return out;
+}
+
+std::vector<StoreConfiguration> store_configurations(db::Database& database,
+                                                     const std::optional<std::string>& aircraft) {
+  const std::string file = database.file().string();
+  // One row per (configuration row, store); configurations of the same name differ in their
+  // deflections, and must agree on their stores.
+  auto stmt = database.connection().prepare(
+      "SELECT cf.id, a.name, cf.name, s.station, s.store FROM configurations cf "
+      "JOIN aircraft a ON a.id = cf.aircraft_id "
+      "LEFT JOIN configuration_stores s ON s.configuration_id = cf.id "
+      "WHERE (?1 IS NULL OR a.name = ?1) AND EXISTS (SELECT 1 FROM cases c JOIN runs r ON "
+      "r.case_id = c.id WHERE c.configuration_id = cf.id AND c.kind = 'static' AND "
+      "r.is_current = 1 AND r.status = 'ok') ORDER BY a.name, cf.name, cf.id, s.station, s.store");
+  if (aircraft) {
+    stmt.bind(1, *aircraft);
+  } else {
+    stmt.bind_null(1);
+  }
+  std::map<std::int64_t, StoreConfiguration> rows;
+  while (stmt.step()) {
+    StoreConfiguration& c = rows[stmt.column_int(0)];
+    c.aircraft = stmt.column_text(1);
+    c.name = stmt.column_text(2);
+    if (!stmt.is_null(3)) c.stores.push_back(store_key(stmt.column_text(3), stmt.column_text(4)));
+  }
+  std::map<std::pair<std::string, std::string>, StoreConfiguration> by_name;
+  for (auto& [id, c] : rows) {
+    std::sort(c.stores.begin(), c.stores.end());
+    const auto [it, fresh] = by_name.try_emplace({c.aircraft, c.name}, c);
+    if (!fresh && it->second.stores != c.stores) {
+      throw InputError({file, std::nullopt, std::nullopt, "configurations." + c.name},
+                       fmt::format("configuration '{}' of {} has rows with different stores ({} "
+                                   "and {}); a store increment needs one store set per name",
+                                   c.name, c.aircraft, fmt::join(it->second.stores, ","),
+                                   fmt::join(c.stores, ",")));
+    }
+  }
+  std::vector<StoreConfiguration> out;
+  for (auto& [key, c] : by_name) out.push_back(std::move(c));
   return out;
 }
 

@@ -5,7 +5,9 @@
 // part before '+' is <coefficient>_<p|q|r>).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "db/database.hpp"
 #include "db/query.hpp"
@@ -24,6 +26,19 @@ struct DatabaseData {
 // not one vft knows (elevator, aileron, rudder, leading_edge_flap, trailing_edge_flap,
 // speedbrake).
 DatabaseData dataset_from_database(db::Database& database, db::QueryFilter filter);
+
+// A configuration name of the database and its stores ("station=store", sorted; empty for the
+// clean aircraft), for fitting store increments (surrogate/store_increments.hpp).
+struct StoreConfiguration {
+  std::string aircraft;
+  std::string name;
+  std::vector<std::string> stores;
+};
+// Every configuration name (of `aircraft` when given) with current ok static results, by
+// aircraft and name. vft::InputError (file = the database) when the rows of one name carry
+// different stores (the name does not identify a store set).
+std::vector<StoreConfiguration> store_configurations(db::Database& database,
+                                                     const std::optional<std::string>& aircraft);
 
 // The mirror image of every point with beta != 0 for a symmetric configuration (beta, p, r,
 // aileron, rudder change sign; so do CY, Cl, Cn).

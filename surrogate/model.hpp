@@ -117,6 +117,17 @@ struct ModelSource {
   std::size_t derivative_points = 0;
 };
 
+// A store configuration's aerodynamic increment over the clean aircraft: B-splines of
+// (configuration - clean model) at the configuration's data (surrogate/store_increments.hpp fits
+// them and evaluates loadouts by superposition). Coefficients about the clean model's reference.
+struct StoreIncrementModel {
+  std::string configuration;        // the database configuration it was fitted from
+  std::vector<std::string> stores;  // "station=store", sorted: what a loadout is matched on
+  SurrogateModel model;             // increments of CX..Cn
+  ModelSource source;               // its data (points of the configuration)
+  bool symmetric_configuration = true;
+};
+
 // The model as a core AeroModel.
 class SurrogateAeroModel final : public AeroModel {
  public:
@@ -132,11 +143,17 @@ class SurrogateAeroModel final : public AeroModel {
   SurrogateModel& mutable_model() { return model_; }
   const ModelSource& source() const { return source_; }
 
+  // The store increments carried with this (clean) model; empty for a model of one
+  // configuration only. evaluate() never adds them: a loadout's model is LoadoutAeroModel.
+  const std::vector<StoreIncrementModel>& store_increments() const { return increments_; }
+  std::vector<StoreIncrementModel>& mutable_store_increments() { return increments_; }
+
  private:
   SurrogateModel model_;
   ReferenceGeometry reference_;
   std::string name_;
   ModelSource source_;
+  std::vector<StoreIncrementModel> increments_;
 };
 
 }  // namespace vft::surrogate

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -76,10 +77,11 @@ ModelFamily header_family(const json& j, const std::string& file) {
     fail(file, "format", "expected \"vft-surrogate-model\"");
   }
   const double version = number(need(j, "version", file, ""), file, "version");
-  if (version != kModelFileVersion && version != kModelFileVersionGp) {
+  if (version != kModelFileVersion && version != kModelFileVersionGp &&
+      version != kModelFileVersionIncrements) {
     fail(file, "version",
-         fmt::format("version {} is not supported (this program reads {} and {})", version,
-                     kModelFileVersion, kModelFileVersionGp));
+         fmt::format("version {} is not supported (this program reads {} to {})", version,
+                     kModelFileVersion, kModelFileVersionIncrements));
   }
   if (version == kModelFileVersion) {
     if (j.contains("family")) fail(file, "family", "unknown key in a version 1 file");
@@ -139,7 +141,7 @@ void write_header(json& j, const std::string& name, const ModelSource& s,
                  {"description", s.description},
                  {"sha256", s.sha256},
                  {"static_points", s.static_points},
-                 {"derivative_points", s.derivative_points}};
+                 {"derivative_points", s.derivative_points}};  // as source_to_json
   j["reference"] = {
       {"area_m2", r.area_m2},
       {"span_m", r.span_m},
@@ -174,11 +176,11 @@ json parse_file(const std::filesystem::path& path) {
 
 }  // namespace
 
-json model_to_json(const SurrogateAeroModel& m, const json& extra) {
-  const SurrogateModel& model = m.model();
-  json j;
-  write_header(j, m.name(), m.source(), m.reference(), model.out_of_box);
-  j["version"] = kModelFileVersion;
+namespace {
+
+// The axes, validity box and terms of a B-spline model (the clean model's keys, and those of each
+// store increment).
+void bspline_to_json(const SurrogateModel& model, json& j) {
   json axes = json::array();
   json validity = json::object();
   for (const Axis& a : model.axes()) {
@@ -203,6 +205,38 @@ json model_to_json(const SurrogateAeroModel& m, const json& extra) {
     terms.push_back(jt);
   }
   j["terms"] = terms;
+}
+
+json source_to_json(const ModelSource& s) {
+  return {{"kind", s.kind},
+          {"description", s.description},
+          {"sha256", s.sha256},
+          {"static_points", s.static_points},
+          {"derivative_points", s.derivative_points}};
+}
+
+}  // namespace
+
+json model_to_json(const SurrogateAeroModel& m, const json& extra) {
+  const SurrogateModel& model = m.model();
+  json j;
+  write_header(j, m.name(), m.source(), m.reference(), model.out_of_box);
+  // Version 1 while there are no store increments, so that earlier readers read the file.
+  j["version"] = m.store_increments().empty() ? kModelFileVersion : kModelFileVersionIncrements;
+  if (!m.store_increments().empty()) j["family"] = "bspline";
+  bspline_to_json(model, j);
+  if (!m.store_increments().empty()) {
+    json incs = json::array();
+    for (const StoreIncrementModel& inc : m.store_increments()) {
+      json ji = {{"configuration", inc.configuration},
+                 {"stores", inc.stores},
+                 {"symmetric_configuration", inc.symmetric_configuration},
+                 {"source", source_to_json(inc.source)}};
+      bspline_to_json(inc.model, ji);
+      incs.push_back(ji);
+    }
+    j["store_increments"] = incs;
+  }
   j["fit"] = extra.is_null() ? json::object() : extra;
   return j;
 }
@@ -212,20 +246,16 @@ void write_model_file(const std::filesystem::path& path, const SurrogateAeroMode
   write_json_file(path, model_to_json(model, extra));
 }
 
-SurrogateAeroModel model_from_json(const json& j, const std::string& file) {
-  if (header_family(j, file) != ModelFamily::bspline) {
-    fail(file, "family", "a gaussian_process model where a B-spline model is expected");
-  }
-  only_keys(j, file, "",
-            {"format", "version", "family", "name", "source", "reference", "out_of_box", "axes",
-             "validity", "terms", "fit"});
-  const Header h = read_header(j, file);
+namespace {
 
+// The axes and terms under `j` (keys named from `where`, "" at the top level).
+SurrogateModel bspline_from_json(const json& j, const std::string& file, const std::string& where) {
+  const auto at = [&](const std::string& k) { return where.empty() ? k : where + "." + k; };
   std::vector<Axis> axes;
-  const json& ja = need(j, "axes", file, "");
-  if (!ja.is_array()) fail(file, "axes", "expected an array");
+  const json& ja = need(j, "axes", file, where);
+  if (!ja.is_array()) fail(file, at("axes"), "expected an array");
   for (std::size_t i = 0; i < ja.size(); ++i) {
-    const std::string key = fmt::format("axes[{}]", i);
+    const std::string key = at(fmt::format("axes[{}]", i));
     only_keys(ja[i], file, key, {"variable", "breakpoints"});
     Axis a;
     a.variable = variable(need(ja[i], "variable", file, key), file, key + ".variable");
@@ -240,10 +270,10 @@ SurrogateAeroModel model_from_json(const json& j, const std::string& file) {
     axes.push_back(std::move(a));
   }
   std::vector<Term> terms;
-  const json& jt = need(j, "terms", file, "");
-  if (!jt.is_array()) fail(file, "terms", "expected an array");
+  const json& jt = need(j, "terms", file, where);
+  if (!jt.is_array()) fail(file, at("terms"), "expected an array");
   for (std::size_t i = 0; i < jt.size(); ++i) {
-    const std::string key = fmt::format("terms[{}]", i);
+    const std::string key = at(fmt::format("terms[{}]", i));
     only_keys(jt[i], file, key,
               {"coefficient", "axes", "multiplier", "beta_symmetry", "coefficients"});
     Term t;
@@ -271,10 +301,72 @@ SurrogateAeroModel model_from_json(const json& j, const std::string& file) {
   try {
     model = SurrogateModel(std::move(axes), std::move(terms));
   } catch (const std::invalid_argument& e) {
-    fail(file, "terms", e.what());
+    fail(file, at("terms"), e.what());
   }
+  return model;
+}
+
+ModelSource source_from_json(const json& js, const std::string& file, const std::string& where) {
+  only_keys(js, file, where,
+            {"kind", "description", "sha256", "static_points", "derivative_points"});
+  ModelSource src;
+  src.kind = text(need(js, "kind", file, where), file, where + ".kind");
+  src.description = text(need(js, "description", file, where), file, where + ".description");
+  src.sha256 = text(need(js, "sha256", file, where), file, where + ".sha256");
+  src.static_points = static_cast<std::size_t>(
+      number(need(js, "static_points", file, where), file, where + ".static_points"));
+  src.derivative_points = static_cast<std::size_t>(
+      number(need(js, "derivative_points", file, where), file, where + ".derivative_points"));
+  return src;
+}
+
+}  // namespace
+
+SurrogateAeroModel model_from_json(const json& j, const std::string& file) {
+  if (header_family(j, file) != ModelFamily::bspline) {
+    fail(file, "family", "a gaussian_process model where a B-spline model is expected");
+  }
+  only_keys(j, file, "",
+            {"format", "version", "family", "name", "source", "reference", "out_of_box", "axes",
+             "validity", "terms", "store_increments", "fit"});
+  const Header h = read_header(j, file);
+  SurrogateModel model = bspline_from_json(j, file, "");
   model.out_of_box = h.out_of_box;
-  return SurrogateAeroModel(std::move(model), h.reference, h.name, h.source);
+  SurrogateAeroModel out(std::move(model), h.reference, h.name, h.source);
+  if (const auto it = j.find("store_increments"); it != j.end()) {
+    if (number(j.at("version"), file, "version") < kModelFileVersionIncrements) {
+      fail(file, "store_increments",
+           fmt::format("unknown key before version {}", kModelFileVersionIncrements));
+    }
+    if (!it->is_array()) fail(file, "store_increments", "expected an array");
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const std::string key = fmt::format("store_increments[{}]", i);
+      const json& ji = (*it)[i];
+      only_keys(ji, file, key,
+                {"configuration", "stores", "symmetric_configuration", "source", "axes", "validity",
+                 "terms"});
+      StoreIncrementModel inc;
+      inc.configuration = text(need(ji, "configuration", file, key), file, key + ".configuration");
+      const json& js = need(ji, "stores", file, key);
+      if (!js.is_array() || js.empty()) fail(file, key + ".stores", "expected station=store keys");
+      for (std::size_t k = 0; k < js.size(); ++k) {
+        inc.stores.push_back(text(js[k], file, fmt::format("{}.stores[{}]", key, k)));
+      }
+      std::sort(inc.stores.begin(), inc.stores.end());
+      const json& jsym = need(ji, "symmetric_configuration", file, key);
+      if (!jsym.is_boolean())
+        fail(file, key + ".symmetric_configuration", "expected true or false");
+      inc.symmetric_configuration = jsym.get<bool>();
+      inc.source = source_from_json(need(ji, "source", file, key), file, key + ".source");
+      inc.model = bspline_from_json(ji, file, key);
+      inc.model.out_of_box = h.out_of_box;
+      for (const StoreIncrementModel& other : out.store_increments()) {
+        if (other.stores == inc.stores) fail(file, key + ".stores", "these stores appear twice");
+      }
+      out.mutable_store_increments().push_back(std::move(inc));
+    }
+  }
+  return out;
 }
 
 SurrogateAeroModel read_model_file(const std::filesystem::path& path) {

@@ -8,6 +8,10 @@
 // file holds its processes under "gaussian_process": kernel, hyperparameters, training inputs in
 // file units and weights). B-spline models are still written as version 1 (no "family" key), so
 // that readers of version 1 read them; this reader reads both versions.
+//
+// Version 3 adds "store_increments" to a B-spline file (family "bspline"): per store
+// configuration its stores, source and an increment model's axes, validity and terms
+// (surrogate/store_increments.hpp). Only models with increments are written as version 3.
 #pragma once
 
 #include <filesystem>
@@ -19,8 +23,9 @@
 
 namespace vft::surrogate {
 
-inline constexpr int kModelFileVersion = 1;    // what B-spline models are written as
-inline constexpr int kModelFileVersionGp = 2;  // Gaussian-process models; the newest read
+inline constexpr int kModelFileVersion = 1;            // what B-spline models are written as
+inline constexpr int kModelFileVersionGp = 2;          // Gaussian-process models
+inline constexpr int kModelFileVersionIncrements = 3;  // B-splines with store increments; newest
 
 nlohmann::json model_to_json(const SurrogateAeroModel& model, const nlohmann::json& extra = {});
 // Written under a temporary name and renamed.

@@ -106,8 +106,8 @@ TEST_F(ModelFile, RoundTripEvaluatesBitForBit) {
 TEST_F(ModelFile, BadFilesNameTheKey) {
   const auto good = model_to_json(small_model());
   auto j = good;
-  j["version"] = 3;
-  EXPECT_NE(error_of(j.dump()).find("key 'version': version 3 is not supported"),
+  j["version"] = 4;
+  EXPECT_NE(error_of(j.dump()).find("key 'version': version 4 is not supported"),
             std::string::npos);
   j["version"] = 2;  // version 2 names the family
   EXPECT_NE(error_of(j.dump()).find("key 'family': missing"), std::string::npos);
