@@ -141,6 +141,30 @@ void write_solver_case_file(const CampaignSpec& spec, const Case& c, const fs::p
   write_file_atomically(file, text.str());
 }
 
+// The coupled-run file of a coupled case (sweeps/coupled_run_file.hpp, docs/coupled.md) from
+// the sweep's keys as the case identity holds them; the coupling keeps its defaults.
+void write_coupled_run_file(const Case& c, const fs::path& file) {
+  const auto& m = c.shard_case.motion;
+  toml::table flight{{"mach", c.mach},
+                     {"altitude_m", c.altitude_m},
+                     {"maneuver", m.at("maneuver").get<std::string>()}};
+  if (const auto flcs = m.at("flcs").get<std::string>(); !flcs.empty()) flight.insert("flcs", flcs);
+  if (m.contains("parameters")) {
+    toml::table parameters;
+    for (const auto& [name, value] : m.at("parameters").items()) {
+      parameters.insert(name, value.get<double>());
+    }
+    flight.insert("maneuver_parameters", parameters);
+  }
+  toml::table doc{{"flight", flight}};
+  if (const double d = m.at("duration_s").get<double>(); d > 0) {
+    doc.insert("coupling", toml::table{{"duration_s", d}});
+  }
+  std::ostringstream text;
+  text << "# Written by `vft campaign run-task` for coupled case " << c.id << "\n" << doc << "\n";
+  write_file_atomically(file, text.str());
+}
+
 // Runs one case to a result shard (ok or failed). The one place where case kinds are dispatched.
 db::ResultShard run_case(const CampaignSpec& spec, const Case& c, const WorkDir& work,
                          const std::optional<fs::path>& warm_from) {
@@ -164,7 +188,8 @@ db::ResultShard run_case(const CampaignSpec& spec, const Case& c, const WorkDir&
   for (const auto& k : spec.configurations) {
     if (k.name == c.configuration) config = &k;
   }
-  if (c.kind != SweepKind::static_sweep && c.kind != SweepKind::forced_oscillation) {
+  if (c.kind != SweepKind::static_sweep && c.kind != SweepKind::forced_oscillation &&
+      c.kind != SweepKind::coupled) {
     fail(fmt::format("{} cases run through sweeps/, which `vft campaign run-task` cannot call yet",
                      sweep_kind_name(c.kind)));
   } else if (config && c.deflections_deg != config->deflections_deg) {
@@ -175,6 +200,11 @@ db::ResultShard run_case(const CampaignSpec& spec, const Case& c, const WorkDir&
     std::error_code ec;
     fs::remove(solver_shard, ec);
     write_solver_case_file(spec, c, case_file, dir / "output", warm_from);
+    std::vector<std::string> extra;  // a coupled case flies: its coupled-run file
+    if (c.kind == SweepKind::coupled) {
+      write_coupled_run_file(c, dir / "coupled.toml");
+      extra = {"--coupled", (dir / "coupled.toml").string()};
+    }
     std::vector<std::string> argv;
     if (spec.resources.ranks_per_case > 1) {
       argv = {"mpiexec", "-n", std::to_string(spec.resources.ranks_per_case)};
@@ -184,6 +214,7 @@ db::ResultShard run_case(const CampaignSpec& spec, const Case& c, const WorkDir&
           std::string("--shard"), solver_shard.string()}) {
       argv.push_back(a);
     }
+    argv.insert(argv.end(), extra.begin(), extra.end());
     SpawnOptions options;
     options.output = dir / "solve.log";
     const ExitStatus exit = wait_process(spawn_process(argv, options), InterruptGuard::flag());

@@ -11,12 +11,15 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/coupled_summary.hpp"
 #include "cli/oscillation_summary.hpp"
 #include "cli/solve_summary.hpp"
 #include "core/error.hpp"
 #include "solver/case/case_file.hpp"
 #include "solver/parallel/mpi_session.hpp"
 #include "solver/steady/run_case.hpp"
+#include "sweeps/coupled_run.hpp"
+#include "sweeps/coupled_run_file.hpp"
 #include "sweeps/forced_oscillation.hpp"
 
 namespace vft::cli {
@@ -26,6 +29,7 @@ struct SolveOptions {
   std::string case_file;
   std::string summary;
   std::string shard;
+  std::string coupled;  // a coupled-run file: the case flies (sweeps/coupled_run.hpp)
   bool quiet = false;
   int max_iterations = 0;
 };
@@ -54,6 +58,22 @@ void run_oscillation(const SolveOptions& o, const solver::SolverCase& c, int ran
   std::cout << "summary: " << path.string() << '\n';
 }
 
+// `--coupled FILE`: the case's aircraft flies in the CFD (sweeps/coupled_run.hpp), its shard.
+void run_coupled_case(const SolveOptions& o, const solver::SolverCase& c, int rank) {
+  const std::string started_at = db::utc_timestamp_now();
+  const auto spec = sweeps::read_coupled_run_file(o.coupled);
+  const auto r = sweeps::run_coupled(spec, c, MPI_COMM_WORLD, o.quiet ? nullptr : &std::cout);
+  if (rank != 0) return;
+  if (!o.shard.empty()) write_coupled_shard(o.shard, c, spec, r, started_at);
+  std::cout << fmt::format(
+      "coupled run: {} steps ({} this run), {} inner iterations, wall {:.1f} s on {} rank(s); "
+      "control deflections {}\nhistories: {}\n",
+      r.steps, r.steps_this_run, r.inner_iterations, r.wall_s, r.ranks,
+      spec.control_increments ? "applied as the fast model's increments (no transpiration yet)"
+                              : "recorded only (not applied to the flow)",
+      r.outputs.empty() ? std::string("-") : r.outputs.front().string());
+}
+
 void run_solve(const SolveOptions& o) {
   // MPI for the duration of the command (the other commands never start it).
   solver::MpiSession mpi;
@@ -61,6 +81,10 @@ void run_solve(const SolveOptions& o) {
   try {
     auto c = solver::read_case_file(o.case_file);
     if (o.max_iterations > 0) c.convergence.max_iterations = o.max_iterations;
+    if (!o.coupled.empty()) {
+      run_coupled_case(o, c, rank);
+      return;
+    }
     if (c.motion) {
       run_oscillation(o, c, rank);
       return;
@@ -107,6 +131,8 @@ void register_solve_command(CLI::App& app) {
   cmd->add_option("--summary", opt->summary, "JSON summary path (default OUTPUT_DIR/result.json)");
   cmd->add_option("--shard", opt->shard, "also write a database result shard (docs/database.md)");
   cmd->add_option("--max-iterations", opt->max_iterations, "override convergence.max_iterations");
+  cmd->add_option("--coupled", opt->coupled,
+                  "coupled-run file: fly the aircraft in the CFD (docs/coupled.md)");
   cmd->add_flag("--quiet", opt->quiet, "no progress line");
   cmd->callback([opt] { run_solve(*opt); });
 }
