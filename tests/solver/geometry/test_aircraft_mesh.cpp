@@ -15,6 +15,7 @@
 #include "solver/geometry/geometry_error.hpp"
 #include "solver/geometry/surface_measures.hpp"
 #include "solver/mesh/cell_geometry.hpp"
+#include "tests/solver/geometry/aircraft_text.hpp"
 #include "tests/support/tolerance.hpp"
 
 namespace vft::solver::geometry {
@@ -119,28 +120,14 @@ TEST(AircraftFile, ExampleFighterHasItsGeometry) {
 }
 
 TEST(AircraftFile, ControlSurfaceWithoutHingeLineIsRefused) {
-  const std::string text = R"(
-[aircraft]
-name = "x"
-[reference]
-area_m2 = 1.0
-span_m = 1.0
-chord_m = 1.0
-[mass]
-mass_kg = 1.0
-inertia_kg_m2 = { xx = 1.0, yy = 1.0, zz = 1.0 }
-[geometry.fuselage]
-nose_length_m = 1.0
-stations = [{ x_m = 0.0, width_m = 1.0, height_m = 1.0 }, { x_m = -3.0, width_m = 0.5, height_m = 0.5 }]
-[geometry.wing]
-root_leading_edge_m = [0.0, 0.0, 0.0]
+  const std::string text = aircraft_with_wing(R"(root_leading_edge_m = [0.0, 0.0, 0.0]
 root_chord_m = 1.0
 tip_chord_m = 0.5
 span_m = 2.0
 airfoil = "NACA 0006"
 [geometry.wing.control_surfaces.flaperon]
 span_fraction = [0.2, 0.8]
-)";
+)");
   const TomlDocument doc = TomlDocument::parse_string(text, "nohinge.toml");
   try {
     (void)read_aircraft(doc.root());

@@ -17,6 +17,7 @@
 #include "solver/geometry/naca6a.hpp"
 #include "solver/geometry/surface_measures.hpp"
 #include "solver/mesh/read_su2.hpp"
+#include "tests/solver/geometry/aircraft_text.hpp"
 #include "tests/support/tolerance.hpp"
 
 namespace vft::solver::geometry {
@@ -119,27 +120,12 @@ TEST(Naca64A, SectionOfTheDigitsCombinesThicknessAndMeanLine) {
 }
 
 std::string wing_file(const std::string& airfoil) {
-  return R"(
-[aircraft]
-name = "x"
-[reference]
-area_m2 = 1.0
-span_m = 1.0
-chord_m = 1.0
-[mass]
-mass_kg = 1.0
-inertia_kg_m2 = { xx = 1.0, yy = 1.0, zz = 1.0 }
-[geometry.fuselage]
-nose_length_m = 1.0
-stations = [{ x_m = 0.0, width_m = 1.0, height_m = 1.0 }, { x_m = -3.0, width_m = 0.5, height_m = 0.5 }]
-[geometry.wing]
-root_leading_edge_m = [0.0, 0.0, 0.0]
+  return aircraft_with_wing(R"(root_leading_edge_m = [0.0, 0.0, 0.0]
 root_chord_m = 2.0
 tip_chord_m = 0.8
 span_m = 3.0
 sweep_le_deg = 40.0
-airfoil = ")" +
-         airfoil + "\"\n";
+airfoil = ")" + airfoil + "\"\n");
 }
 
 TEST(Naca64A, AircraftFileAcceptsSixASectionsAndNamesTheExpectedForms) {
