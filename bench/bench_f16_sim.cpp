@@ -1,7 +1,9 @@
 // The fast simulator's speed: the F-16 (Stevens-Lewis aero, F100 engine, F-16 actuators, F-16
 // FLCS at 64 Hz, US Standard Atmosphere) flying a pitch doublet from a trim, RK4 at 1/200 s.
 // Reported as simulated seconds per wall second ("x real time"), with and without recording
-// every step, and the cost of one derivative evaluation for comparison.
+// every step, and the cost of one derivative evaluation for comparison. The F-16 flies the fused
+// step (vehicle/fused_f16_step.hpp), as `vft sim` does; the GenericStep run flies the same with
+// AircraftModel's generic step.
 #include <benchmark/benchmark.h>
 
 #include "flightsim/f16_models.hpp"
@@ -14,8 +16,10 @@ namespace {
 
 using namespace vft::flightsim;
 
-void run_sim(benchmark::State& state, int record_every) {
-  const AircraftModel ac = make_f16_aircraft();
+// generic: AircraftModel's generic RK4 step instead of the fused F-16 step that make_f16_aircraft
+// selects by itself (vehicle/fused_f16_step.hpp), for comparison in the same run.
+void run_sim(benchmark::State& state, int record_every, bool generic = false) {
+  const AircraftModel ac = generic ? make_f16_aircraft().with_generic_step() : make_f16_aircraft();
   auto flcs = make_flcs("f16");
   vft::trim::TrimTarget target;
   target.airspeed_m_s = 180.0;
@@ -47,6 +51,10 @@ void BM_F16Sim_RecordEndsOnly(benchmark::State& state) { run_sim(state, 1 << 30)
 BENCHMARK(BM_F16Sim_RecordEveryStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_F16Sim_RecordEvery20Steps)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_F16Sim_RecordEndsOnly)->Unit(benchmark::kMillisecond);
+void BM_F16Sim_GenericStep_RecordEndsOnly(benchmark::State& state) {
+  run_sim(state, 1 << 30, true);
+}
+BENCHMARK(BM_F16Sim_GenericStep_RecordEndsOnly)->Unit(benchmark::kMillisecond);
 
 void BM_F16Derivative(benchmark::State& state) {
   const AircraftModel ac = make_f16_aircraft();

@@ -11,26 +11,17 @@ namespace {
 
 using T = StevensLewisAeroTables;
 
-// The book's CZ uses (BETA/57.3)**2 with BETA in degrees: 57.3, not 180/pi, as printed.
-constexpr double kCzBetaDegrees = 57.3;
-// The book's control normalisations: aileron per 20 deg, rudder per 30 deg, elevator per 25 deg
-// in CZ; side-force slopes.
-constexpr double kAileronDeg = 20.0;
-constexpr double kRudderDeg = 30.0;
-constexpr double kCzElevator = -0.19 / 25.0;
-constexpr double kCyBeta = -0.02;
-constexpr double kCyAileron = 0.021;
-constexpr double kCyRudder = 0.086;
+constexpr double kCzBetaDegrees = StevensLewisAero::kCzBetaDegrees;
+constexpr double kAileronDeg = StevensLewisAero::kAileronDeg;
+constexpr double kRudderDeg = StevensLewisAero::kRudderDeg;
+constexpr double kCzElevator = StevensLewisAero::kCzElevator;
+constexpr double kCyBeta = StevensLewisAero::kCyBeta;
+constexpr double kCyAileron = StevensLewisAero::kCyAileron;
+constexpr double kCyRudder = StevensLewisAero::kCyRudder;
 // d(degrees)/d(radian), for the Jacobian's chain rule.
 constexpr double kDegPerRad = 1.0 / units::deg;
 
-// The inputs in the book's units and where they fall on the four table axes: located once and
-// shared by every table.
-struct Located {
-  double beta_deg, el_deg, ail, rdr;  // ail, rdr: the book's DAIL = AIL/20, DRDR = RDR/30
-  double sign_beta;                   // SIGN(1.0, BETA), +1 at zero
-  BookPoint alpha, el, abs_beta, beta;
-};
+using Located = StevensLewisLocated;
 
 Located locate_inputs(const AeroInput& in) {
   Located x;
@@ -94,23 +85,14 @@ std::string StevensLewisAero::name() const {
 
 AeroCoefficients StevensLewisAero::evaluate(const AeroInput& in) const {
   const Located x = locate_inputs(in);
-  // The packed tables: the same interpolations as interpolate() on each of tables_'s, bit for bit.
-  const auto d = interpolate_each(packed_.alpha.data(), x.alpha);  // damping, CZ0
-  const auto cxm = interpolate_each(packed_.cx_cm.data(), T::kElevator, x.alpha, x.el);
-  const auto cln = interpolate_each(packed_.cl_cn.data(), T::kAbsBeta, x.alpha, x.abs_beta);
-  const auto lat = interpolate_each(packed_.lateral.data(), T::kBeta, x.alpha, x.beta);
-  enum { DLDA, DLDR, DNDA, DNDR };
-
+  const StevensLewisCoefficients b = build_up(x, in.p_hat, in.q_hat, in.r_hat);
   AeroCoefficients c;
-  c.CX = cxm[0] + in.q_hat * d[T::CXq];
-  c.CY = kCyBeta * x.beta_deg + kCyAileron * x.ail + kCyRudder * x.rdr +
-         (d[T::CYr] * in.r_hat + d[T::CYp] * in.p_hat);
-  c.CZ = d[T::kDamping] * beta_factor(x.beta_deg) + kCzElevator * x.el_deg + in.q_hat * d[T::CZq];
-  c.Cl = cln[0] * x.sign_beta + lat[DLDA] * x.ail + lat[DLDR] * x.rdr +
-         (d[T::Clr] * in.r_hat + d[T::Clp] * in.p_hat);
-  c.Cm = cxm[1] + in.q_hat * d[T::Cmq];
-  c.Cn = cln[1] * x.sign_beta + lat[DNDA] * x.ail + lat[DNDR] * x.rdr +
-         (d[T::Cnr] * in.r_hat + d[T::Cnp] * in.p_hat);
+  c.CX = b.CX;
+  c.CY = b.CY;
+  c.CZ = b.CZ;
+  c.Cl = b.Cl;
+  c.Cm = b.Cm;
+  c.Cn = b.Cn;
   c.reference = reference_;
   return c;
 }

@@ -31,6 +31,19 @@
 
 namespace vft::flightsim {
 
+// The inputs in the book's units and where they fall on the four table axes: located once and
+// shared by every table.
+struct StevensLewisLocated {
+  double beta_deg, el_deg, ail, rdr;  // ail, rdr: the book's DAIL = AIL/20, DRDR = RDR/30
+  double sign_beta;                   // SIGN(1.0, BETA), +1 at zero
+  BookPoint alpha, el, abs_beta, beta;
+};
+
+// The six coefficients about the moment reference (no reference geometry attached).
+struct StevensLewisCoefficients {
+  double CX, CY, CZ, Cl, Cm, Cn;
+};
+
 class StevensLewisAero : public vft::AeroModel {
  public:
   // Loads the tables from `dir` (default data/aircraft/f16/stevens_lewis); InputError for a
@@ -49,6 +62,21 @@ class StevensLewisAero : public vft::AeroModel {
   // (increasing alpha, el, beta; for CL and CN increasing |beta|, i.e. away from zero sideslip),
   // except at the last breakpoint of an axis and beyond, where it is the end interval.
   AeroJacobian jacobian(const AeroInput& in) const override;
+
+  // The build-up equations at located inputs: what evaluate() computes after locating its
+  // inputs (evaluate() calls it), inline for the fused F-16 step (vehicle/fused_f16_step.hpp).
+  StevensLewisCoefficients build_up(const StevensLewisLocated& x, double p_hat, double q_hat,
+                                    double r_hat) const;
+
+  // The book's normalisations and slopes (kCzBetaDegrees: the book's CZ uses (BETA/57.3)**2
+  // with BETA in degrees, 57.3 as printed, not 180/pi).
+  static constexpr double kCzBetaDegrees = 57.3;
+  static constexpr double kAileronDeg = 20.0;  // DAIL = AIL/20
+  static constexpr double kRudderDeg = 30.0;   // DRDR = RDR/30
+  static constexpr double kCzElevator = -0.19 / 25.0;
+  static constexpr double kCyBeta = -0.02;
+  static constexpr double kCyAileron = 0.021;
+  static constexpr double kCyRudder = 0.086;
 
   StevensLewisTables listing() const { return listing_; }
   const StevensLewisAeroTables& tables() const { return tables_; }
@@ -70,6 +98,29 @@ class StevensLewisAero : public vft::AeroModel {
   PackedTables packed_;
   ReferenceGeometry reference_;
 };
+
+inline StevensLewisCoefficients StevensLewisAero::build_up(const StevensLewisLocated& x,
+                                                           double p_hat, double q_hat,
+                                                           double r_hat) const {
+  // The packed tables: the same interpolations as interpolate() on each of tables_'s, bit for bit.
+  const auto d = interpolate_each(packed_.alpha.data(), x.alpha);  // damping, CZ0
+  const auto cxm = interpolate_each(packed_.cx_cm.data(), T::kElevator, x.alpha, x.el);
+  const auto cln = interpolate_each(packed_.cl_cn.data(), T::kAbsBeta, x.alpha, x.abs_beta);
+  const auto lat = interpolate_each(packed_.lateral.data(), T::kBeta, x.alpha, x.beta);
+  enum { DLDA, DLDR, DNDA, DNDR };
+  const double b = x.beta_deg / kCzBetaDegrees;
+  StevensLewisCoefficients c;
+  c.CX = cxm[0] + q_hat * d[T::CXq];
+  c.CY = kCyBeta * x.beta_deg + kCyAileron * x.ail + kCyRudder * x.rdr +
+         (d[T::CYr] * r_hat + d[T::CYp] * p_hat);
+  c.CZ = d[T::kDamping] * (1.0 - b * b) + kCzElevator * x.el_deg + q_hat * d[T::CZq];
+  c.Cl = cln[0] * x.sign_beta + lat[DLDA] * x.ail + lat[DLDR] * x.rdr +
+         (d[T::Clr] * r_hat + d[T::Clp] * p_hat);
+  c.Cm = cxm[1] + q_hat * d[T::Cmq];
+  c.Cn = cln[1] * x.sign_beta + lat[DNDA] * x.ail + lat[DNDR] * x.rdr +
+         (d[T::Cnr] * r_hat + d[T::Cnp] * p_hat);
+  return c;
+}
 
 // The reference geometry of the book's F-16, SI.
 ReferenceGeometry stevens_lewis_f16_reference();

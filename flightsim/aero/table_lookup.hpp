@@ -64,9 +64,9 @@ inline int truncate_index(double s, int first, int last) {
 // The aero routines' K, L, |DA|. At a breakpoint (DA = 0) the neighbour is K + 1 (Fortran's
 // SIGN(1.1, 0) = +1.1; -0.0 is taken as +0), so d_weight is then the slope of the interval
 // above the breakpoint, except at the last breakpoint, which is the far end of the clamped
-// interval below it.
-inline BookPoint locate(const BookAxis& axis, double x) {
-  const double s = x / axis.step;
+// interval below it. locate_scaled takes s = x / step already formed (the fused F-16 step forms
+// it as x times a precomputed 1/step, which differs from the division by one rounding of s).
+inline BookPoint locate_scaled(const BookAxis& axis, double s) {
   const int k =
       std::clamp(detail::truncate_index(s, axis.first, axis.last), axis.first + 1, axis.last - 1);
   const double d = s - k;
@@ -75,15 +75,22 @@ inline BookPoint locate(const BookAxis& axis, double x) {
           (up ? 1.0 : -1.0) / axis.step};
 }
 
+inline BookPoint locate(const BookAxis& axis, double x) {
+  return locate_scaled(axis, x / axis.step);
+}
+
 // THRUST's I and DH. The book clamps I only from above (I <= 4); below the first breakpoint
 // (negative altitude or Mach) it would index outside its arrays once S < -1. The lower clamp
 // here gives the linear extrapolation of the first interval there, and changes nothing where
-// the book is defined.
-inline LowerPoint locate_lower(const BookAxis& axis, double x) {
-  const double s = x / axis.step;
+// the book is defined. locate_lower_scaled takes s = x / step already formed.
+inline LowerPoint locate_lower_scaled(const BookAxis& axis, double s) {
   const int i =
       std::clamp(detail::truncate_index(s, axis.first, axis.last), axis.first, axis.last - 1);
   return {i - axis.first, s - i};
+}
+
+inline LowerPoint locate_lower(const BookAxis& axis, double x) {
+  return locate_lower_scaled(axis, x / axis.step);
 }
 
 // 1-D book interpolation of a[anchor * stride] ... (stride > 1 reads one column of a row-major

@@ -15,15 +15,14 @@ namespace {
 // A.5: "assumed fixed at 160 slug-ft2/s".
 constexpr double kAngularMomentum_slug_ft2_s = 160.0;
 
-// Power levels of the book's scale, percent.
-constexpr double kMilitaryPower = 50.0;
+constexpr double kMilitaryPower = StevensLewisEngine::kMilitaryPower;
 // PDOT's targets when the command and the state are on opposite sides of military power: the
 // engine first crosses into the other regime (lighting or cancelling the afterburner).
 constexpr double kAfterburnerLightTarget = 60.0;
 constexpr double kAfterburnerCancelTarget = 40.0;
 constexpr double kAfterburnerRate = 5.0;  // 1/s
 
-std::vector<double> breakpoints(const BookAxis& axis) {
+std::vector<double> thrust_axis_breakpoints(const BookAxis& axis) {
   std::vector<double> x;
   for (int i = 0; i < axis.size(); ++i) x.push_back(axis.breakpoint(i));
   return x;
@@ -32,8 +31,8 @@ std::vector<double> breakpoints(const BookAxis& axis) {
 void read_thrust(StevensLewisEngine::ThrustTable& out, const std::filesystem::path& file) {
   const CsvTable csv = CsvTable::read(file);
   const std::vector<double> v =
-      read_grid(csv, "mach", breakpoints(StevensLewisEngine::mach_axis), "alt_ft_",
-                breakpoints(StevensLewisEngine::altitude_ft_axis));
+      read_grid(csv, "mach", thrust_axis_breakpoints(StevensLewisEngine::mach_axis), "alt_ft_",
+                thrust_axis_breakpoints(StevensLewisEngine::altitude_ft_axis));
   std::copy(v.begin(), v.end(), out.begin());  // read_grid checked the 6 x 6 shape
 }
 
@@ -133,16 +132,8 @@ double StevensLewisEngine::power_dot(double power, double commanded_power) {
 }
 
 double StevensLewisEngine::thrust_lbf(double power, double mach, double altitude_ft) const {
-  const LowerPoint m = locate_lower(mach_axis, mach);
-  const LowerPoint h = locate_lower(altitude_ft_axis, altitude_ft);
-  constexpr int kColumns = 6;
-  const double t_mil = interpolate_lower(mil_.data(), kColumns, m, h);
-  if (power < kMilitaryPower) {
-    const double t_idle = interpolate_lower(idle_.data(), kColumns, m, h);
-    return t_idle + (t_mil - t_idle) * power * 0.02;
-  }
-  const double t_max = interpolate_lower(max_.data(), kColumns, m, h);
-  return t_mil + (t_max - t_mil) * (power - kMilitaryPower) * 0.02;
+  return thrust_lbf(power, locate_lower(mach_axis, mach),
+                    locate_lower(altitude_ft_axis, altitude_ft));
 }
 
 double StevensLewisEngine::thrust_N(double power, double mach, double altitude_m) const {

@@ -52,6 +52,19 @@ class StevensLewisEngine : public Engine {
 
   // The book's THRUST(POW, ALT, RMACH) in its units: lbf at an altitude in ft.
   double thrust_lbf(double power, double mach, double altitude_ft) const;
+  // The same from the located Mach and altitude (what thrust_lbf does after locating them;
+  // inline for the fused F-16 step).
+  double thrust_lbf(double power, const LowerPoint& mach, const LowerPoint& altitude) const {
+    constexpr int kColumns = 6;
+    const double t_mil = interpolate_lower(mil_.data(), kColumns, mach, altitude);
+    if (power < kMilitaryPower) {
+      const double t_idle = interpolate_lower(idle_.data(), kColumns, mach, altitude);
+      return t_idle + (t_mil - t_idle) * power * 0.02;
+    }
+    const double t_max = interpolate_lower(max_.data(), kColumns, mach, altitude);
+    return t_mil + (t_max - t_mil) * (power - kMilitaryPower) * 0.02;
+  }
+  static constexpr double kMilitaryPower = 50.0;  // percent of the book's power scale
 
   // The book's functions, percent and 1/s.
   static double throttle_gearing(double throttle);                // TGEAR

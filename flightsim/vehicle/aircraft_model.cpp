@@ -7,6 +7,7 @@
 #include "core/units.hpp"
 #include "flightsim/rigid_body/near_functions.hpp"
 #include "flightsim/rigid_body/rk4.hpp"
+#include "flightsim/vehicle/fused_f16_step.hpp"
 
 namespace vft::flightsim {
 
@@ -28,6 +29,7 @@ AircraftModel::AircraftModel(AircraftParts parts, const MassProperties& mass,
   body_.moment = MomentEquation::from_inertia(mass.inertia_kg_m2);
   body_.attitude = attitude;
   if (parts_.aero) reference_ = parts_.aero->reference();
+  fused_ = FusedF16Step::make(parts_, body_, cg_m_, reference_);
 }
 
 AircraftModel::AircraftModel(AircraftParts parts, RigidBodyParameters body,
@@ -35,6 +37,13 @@ AircraftModel::AircraftModel(AircraftParts parts, RigidBodyParameters body,
     : parts_(std::move(parts)), body_(std::move(body)), cg_m_(cg_m) {
   parts_.atmosphere = default_atmosphere(parts_.atmosphere);
   if (parts_.aero) reference_ = parts_.aero->reference();
+  fused_ = FusedF16Step::make(parts_, body_, cg_m_, reference_);
+}
+
+AircraftModel AircraftModel::with_generic_step() const {
+  AircraftModel copy = *this;
+  copy.fused_.reset();
+  return copy;
 }
 
 SurfacePositions AircraftModel::effective_surfaces(const SurfacePositions& s,
@@ -176,6 +185,7 @@ EulerTrig AircraftModel::stage_trig(const AircraftState& x, const StepAnchor& a)
 
 AircraftState AircraftModel::rk4_step(const AircraftState& x, const SurfaceCommands& u, double h,
                                       const AircraftOutputs* y_at_x) const {
+  if (fused_) return fused_->rk4_step(x, u, h, y_at_x);
   const StepAnchor a = anchor(x, y_at_x);
   const auto f = [&](double, const AircraftState& s) {
     AircraftOutputs y;

@@ -38,6 +38,8 @@ struct AircraftOutputs {
   double nx_g = 0, ny_g = 0, nz_g = 0;  // specific force / g0; nz_g = -fz/g0 (1 in level flight)
 };
 
+class FusedF16Step;
+
 class AircraftModel {
  public:
   // Rigid-body parameters from mass properties (about the cg, in the aircraft datum frame).
@@ -64,6 +66,12 @@ class AircraftModel {
                            const AircraftOutputs& y) const;
   // True when some actuator is ideal: its surface, and so the loads, follow the command at once.
   bool outputs_depend_on_commands() const;
+
+  // Whether rk4_step runs the fused F-16 step (vehicle/fused_f16_step.hpp), which the
+  // constructors select by themselves for the Stevens-Lewis F-16 parts; and a copy that runs the
+  // generic step instead (to compare the two).
+  bool uses_fused_step() const { return fused_ != nullptr; }
+  AircraftModel with_generic_step() const;
 
   const RigidBodyParameters& rigid_body() const { return body_; }
   const AircraftParts& parts() const { return parts_; }
@@ -105,6 +113,7 @@ class AircraftModel {
   RigidBodyParameters body_;
   Eigen::Vector3d cg_m_;
   ReferenceGeometry reference_;
+  std::shared_ptr<const FusedF16Step> fused_;  // nullptr: the generic rk4_step
 };
 
 }  // namespace vft::flightsim

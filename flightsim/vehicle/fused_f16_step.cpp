@@ -1,0 +1,282 @@
+#include "flightsim/vehicle/fused_f16_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <typeinfo>
+
+#include "core/atmosphere.hpp"
+#include "core/units.hpp"
+#include "flightsim/aero/stevens_lewis_aero.hpp"
+#include "flightsim/propulsion/stevens_lewis_engine.hpp"
+#include "flightsim/rigid_body/near_functions.hpp"
+
+namespace vft::flightsim {
+
+namespace {
+
+// As AircraftModel's: below this airspeed the flow angles are undefined, no aerodynamics.
+constexpr double kFusedMinAirspeed_m_s = 1e-3;
+// Degrees per radian (units::to_deg divides by units::deg; this multiplies, one rounding apart).
+constexpr double kFusedDegPerRad = 1.0 / units::deg;
+using SlTables = StevensLewisAeroTables;
+constexpr double kAlphaScale = 1.0 / SlTables::alpha_deg.step;
+constexpr double kElevatorScale = 1.0 / SlTables::elevator_deg.step;
+constexpr double kAbsBetaScale = 1.0 / SlTables::abs_beta_deg.step;
+constexpr double kBetaScale = 1.0 / SlTables::beta_deg.step;
+constexpr double kAileronScale = kFusedDegPerRad / StevensLewisAero::kAileronDeg;
+constexpr double kRudderScale = kFusedDegPerRad / StevensLewisAero::kRudderDeg;
+constexpr double kMachScale = 1.0 / StevensLewisEngine::mach_axis.step;
+constexpr double kAltitudeScale = 1.0 / (units::ft * StevensLewisEngine::altitude_ft_axis.step);
+
+enum FlatIndex : int { kX = 0, kU = 3, kPhi = 6, kP = 9, kPower = 12, kSurface = 13 };
+
+FusedF16Step::Flat flatten(const AircraftState& x) {
+  const RigidBodyState& b = x.body;
+  return {b.position_ned_m.x(),
+          b.position_ned_m.y(),
+          b.position_ned_m.z(),
+          b.velocity_body_m_s.x(),
+          b.velocity_body_m_s.y(),
+          b.velocity_body_m_s.z(),
+          b.euler.phi,
+          b.euler.theta,
+          b.euler.psi,
+          b.omega_body_rad_s.x(),
+          b.omega_body_rad_s.y(),
+          b.omega_body_rad_s.z(),
+          x.engine_power_percent,
+          x.surfaces.elevator_rad,
+          x.surfaces.aileron_rad,
+          x.surfaces.rudder_rad,
+          x.surfaces.leading_edge_flap_rad};
+}
+
+}  // namespace
+
+struct FusedF16Step::Anchor {
+  EulerAngles euler;
+  EulerTrig trig;
+  bool flow = false;
+  double u = 0, v = 0, w = 0, uw = 0, alpha_rad = 0, beta_rad = 0;
+  double altitude_m = 0;
+  AirData air{};
+  AirDataAnchor air_anchor;
+  // The commands, held over the step.
+  std::array<double, 4> limited_command{};
+  double commanded_power = 0;
+};
+
+std::shared_ptr<const FusedF16Step> FusedF16Step::make(const AircraftParts& parts,
+                                                       const RigidBodyParameters& body,
+                                                       const Eigen::Vector3d& cg_m,
+                                                       const ReferenceGeometry& reference) {
+  // Exact types: a subclass may override what the fused step inlines.
+  if (!parts.aero || typeid(*parts.aero) != typeid(StevensLewisAero)) return nullptr;
+  if (parts.engine && typeid(*parts.engine) != typeid(StevensLewisEngine)) return nullptr;
+  if (!parts.atmosphere || typeid(*parts.atmosphere) != typeid(StandardAtmosphere1976)) {
+    return nullptr;
+  }
+  if (body.attitude != AttitudeRepresentation::euler) return nullptr;
+  std::shared_ptr<FusedF16Step> f(new FusedF16Step());
+  f->aero_owner_ = parts.aero;
+  f->engine_owner_ = parts.engine;
+  f->aero_ = static_cast<const StevensLewisAero*>(parts.aero.get());
+  f->engine_ = static_cast<const StevensLewisEngine*>(parts.engine.get());
+  f->body_ = body;
+  const MomentEquation& eq = body.moment;
+  for (int i = 0; i < 3; ++i) {
+    double row[12];
+    for (int k = 0; k < 3; ++k) row[k] = eq.inverse_inertia(i, k);
+    for (int k = 0; k < 6; ++k) row[3 + k] = eq.quadratic(i, k);
+    for (int k = 0; k < 3; ++k) row[9 + k] = eq.engine_coupling(i, k);
+    int n = 0;
+    for (int k = 0; k < 12; ++k) {
+      if (row[k] != 0.0) f->moment_terms_[i][n++] = {k, row[k]};
+    }
+    f->moment_term_count_[i] = n;
+  }
+  f->inverse_mass_ = 1.0 / body.mass_kg;
+  f->engine_momentum_ = parts.engine ? parts.engine->angular_momentum_kg_m2_s() : 0.0;
+  f->arm_m_ = reference.moment_reference_m - cg_m;
+  f->area_m2_ = reference.area_m2;
+  f->span_m_ = reference.span_m;
+  f->chord_m_ = reference.chord_m;
+  f->actuators_ = parts.actuators;
+  const ActuatorLimits* a[4] = {&parts.actuators.elevator, &parts.actuators.aileron,
+                                &parts.actuators.rudder, &parts.actuators.leading_edge_flap};
+  for (int i = 0; i < 4; ++i) {
+    f->ideal_[i] = a[i]->ideal();
+    f->inverse_tau_[i] = a[i]->ideal() ? 0.0 : 1.0 / a[i]->time_constant_s;
+  }
+  return f;
+}
+
+void FusedF16Step::rates(const Flat& s, const Anchor& a, const double (&trig)[6],
+                         const double (&force)[3], const double (&moment)[3], Flat& ds) const {
+  const double u = s[kU], v = s[kU + 1], w = s[kU + 2];
+  const double p = s[kP], q = s[kP + 1], r = s[kP + 2];
+  const double he = engine_momentum_;
+  const double in[12] = {moment[0], moment[1], moment[2], p * p,  q * q,  r * r,
+                         p * q,     p * r,     q * r,     he * p, he * q, he * r};
+  double omega_dot[3];
+  for (int i = 0; i < 3; ++i) {
+    double sum = 0.0;
+    for (int n = 0; n < moment_term_count_[i]; ++n) {
+      sum += moment_terms_[i][n].coefficient * in[moment_terms_[i][n].input];
+    }
+    omega_dot[i] = sum;
+  }
+  // euler_kinematics (rigid_body/equations_of_motion.cpp), with F/m as F (1/m).
+  const double sp = trig[0], cp = trig[1], st = trig[2], ct = trig[3], ss = trig[4], cs = trig[5];
+  const double b11 = ct * cs, b12 = ct * ss, b13 = -st;
+  const double b21 = sp * st * cs - cp * ss, b22 = sp * st * ss + cp * cs, b23 = sp * ct;
+  const double b31 = cp * st * cs + sp * ss, b32 = cp * st * ss - sp * cs, b33 = cp * ct;
+  const double g = body_.gravity_m_s2, im = inverse_mass_;
+  ds[kU] = force[0] * im + g * b13 - (q * w - r * v);
+  ds[kU + 1] = force[1] * im + g * b23 - (r * u - p * w);
+  ds[kU + 2] = force[2] * im + g * b33 - (p * v - q * u);
+  ds[kX] = b11 * u + b21 * v + b31 * w;
+  ds[kX + 1] = b12 * u + b22 * v + b32 * w;
+  ds[kX + 2] = b13 * u + b23 * v + b33 * w;
+  const double k = (sp * q + cp * r) / ct;
+  ds[kPhi] = p + st * k;
+  ds[kPhi + 1] = cp * q - sp * r;
+  ds[kPhi + 2] = k;
+  ds[kP] = omega_dot[0];
+  ds[kP + 1] = omega_dot[1];
+  ds[kP + 2] = omega_dot[2];
+  ds[kPower] = engine_ ? StevensLewisEngine::power_dot(s[kPower], a.commanded_power) : 0.0;
+  const ActuatorLimits* lim[4] = {&actuators_.elevator, &actuators_.aileron, &actuators_.rudder,
+                                  &actuators_.leading_edge_flap};
+  for (int i = 0; i < 4; ++i) {
+    // ActuatorLimits::rate, with the division by tau a multiplication.
+    ds[kSurface + i] = ideal_[i]
+                           ? 0.0
+                           : std::clamp((a.limited_command[i] - s[kSurface + i]) * inverse_tau_[i],
+                                        -lim[i]->rate_limit_rad_s, lim[i]->rate_limit_rad_s);
+  }
+}
+
+void FusedF16Step::stage(const Flat& s, const Anchor& a, Flat& ds) const {
+  const double u = s[kU], v = s[kU + 1], w = s[kU + 2];
+  const double altitude = -s[kX + 2];
+  const double airspeed = std::sqrt(u * u + v * v + w * w);
+  const AirData air =
+      altitude == a.altitude_m ? a.air : standard_air_data_near(altitude, a.air_anchor);
+  const double mach = airspeed / air.speed_of_sound_m_s;
+  const double qbar = 0.5 * air.density_kg_m3 * airspeed * airspeed;
+
+  double force[3] = {0, 0, 0}, moment[3] = {0, 0, 0};
+  if (airspeed > kFusedMinAirspeed_m_s) {
+    double alpha = 0, beta = 0;
+    if (a.flow) {
+      alpha = atan2_near(w, u, a.w, a.u, a.alpha_rad);
+      beta = atan2_near(v, std::sqrt(u * u + w * w), a.v, a.uw, a.beta_rad);
+    } else {
+      alpha = std::atan2(w, u);
+      beta = std::asin(std::clamp(v / airspeed, -1.0, 1.0));
+    }
+    double surface[4];
+    for (int i = 0; i < 4; ++i) surface[i] = ideal_[i] ? a.limited_command[i] : s[kSurface + i];
+    StevensLewisLocated x;
+    const double alpha_deg = alpha * kFusedDegPerRad;
+    x.beta_deg = beta * kFusedDegPerRad;
+    x.el_deg = surface[0] * kFusedDegPerRad;
+    x.ail = surface[1] * kAileronScale;
+    x.rdr = surface[2] * kRudderScale;
+    x.sign_beta = x.beta_deg < 0 ? -1.0 : 1.0;
+    x.alpha = locate_scaled(SlTables::alpha_deg, alpha_deg * kAlphaScale);
+    x.el = locate_scaled(SlTables::elevator_deg, x.el_deg * kElevatorScale);
+    x.abs_beta = locate_scaled(SlTables::abs_beta_deg, std::fabs(x.beta_deg) * kAbsBetaScale);
+    x.beta = locate_scaled(SlTables::beta_deg, x.beta_deg * kBetaScale);
+    const double half_over_v = 0.5 / airspeed;
+    const StevensLewisCoefficients c =
+        aero_->build_up(x, s[kP] * span_m_ * half_over_v, s[kP + 1] * chord_m_ * half_over_v,
+                        s[kP + 2] * span_m_ * half_over_v);
+    const double qs = qbar * area_m2_;
+    const Eigen::Vector3d& arm = arm_m_;
+    force[0] = qs * c.CX;
+    force[1] = qs * c.CY;
+    force[2] = qs * c.CZ;
+    moment[0] = qs * (c.Cl * span_m_ + (arm.y() * c.CZ - arm.z() * c.CY));
+    moment[1] = qs * (c.Cm * chord_m_ + (arm.z() * c.CX - arm.x() * c.CZ));
+    moment[2] = qs * (c.Cn * span_m_ + (arm.x() * c.CY - arm.y() * c.CX));
+  }
+  if (engine_) {
+    const LowerPoint m = locate_lower_scaled(StevensLewisEngine::mach_axis, mach * kMachScale);
+    const LowerPoint hp =
+        locate_lower_scaled(StevensLewisEngine::altitude_ft_axis, altitude * kAltitudeScale);
+    force[0] += engine_->thrust_lbf(s[kPower], m, hp) * units::lbf;
+  }
+  const SinCos phi = sincos_near(s[kPhi], a.euler.phi, a.trig.phi);
+  const SinCos theta = sincos_near(s[kPhi + 1], a.euler.theta, a.trig.theta);
+  const SinCos psi = sincos_near(s[kPhi + 2], a.euler.psi, a.trig.psi);
+  const double trig[6] = {phi.sin, phi.cos, theta.sin, theta.cos, psi.sin, psi.cos};
+  rates(s, a, trig, force, moment, ds);
+}
+
+AircraftState FusedF16Step::rk4_step(const AircraftState& x, const SurfaceCommands& u, double h,
+                                     const AircraftOutputs* y_at_x) const {
+  const Flat x0 = flatten(x);
+  // The anchor, as AircraftModel::anchor builds it.
+  Anchor a;
+  a.euler = x.body.euler;
+  a.trig = euler_trig(a.euler);
+  a.altitude_m = -x0[kX + 2];
+  a.air = standard_air_data(a.altitude_m, a.air_anchor);
+  a.u = x0[kU];
+  a.v = x0[kU + 1];
+  a.w = x0[kU + 2];
+  const double airspeed = std::sqrt(a.u * a.u + a.v * a.v + a.w * a.w);
+  a.flow = airspeed > kFusedMinAirspeed_m_s;
+  if (a.flow) {
+    a.uw = std::sqrt(a.u * a.u + a.w * a.w);
+    a.alpha_rad = y_at_x ? y_at_x->alpha_rad : std::atan2(a.w, a.u);
+    a.beta_rad = y_at_x ? y_at_x->beta_rad : std::asin(std::clamp(a.v / airspeed, -1.0, 1.0));
+  }
+  a.limited_command = {actuators_.elevator.limited_command(u.elevator_rad),
+                       actuators_.aileron.limited_command(u.aileron_rad),
+                       actuators_.rudder.limited_command(u.rudder_rad),
+                       actuators_.leading_edge_flap.limited_command(u.leading_edge_flap_rad)};
+  a.commanded_power = engine_ ? StevensLewisEngine::throttle_gearing(u.throttle) : 0.0;
+
+  Flat k1, k2, k3, k4, s;
+  if (y_at_x) {
+    const Eigen::Vector3d& f = y_at_x->loads.force_N;
+    const Eigen::Vector3d& m = y_at_x->loads.moment_Nm;
+    const double force[3] = {f.x(), f.y(), f.z()}, moment[3] = {m.x(), m.y(), m.z()};
+    const double trig[6] = {a.trig.phi.sin,   a.trig.phi.cos, a.trig.theta.sin,
+                            a.trig.theta.cos, a.trig.psi.sin, a.trig.psi.cos};
+    rates(x0, a, trig, force, moment, k1);
+  } else {
+    stage(x0, a, k1);
+  }
+  const double half = 0.5 * h;
+  for (int i = 0; i < kStates; ++i) s[i] = x0[i] + half * k1[i];
+  stage(s, a, k2);
+  for (int i = 0; i < kStates; ++i) s[i] = x0[i] + half * k2[i];
+  stage(s, a, k3);
+  for (int i = 0; i < kStates; ++i) s[i] = x0[i] + h * k3[i];
+  stage(s, a, k4);
+  // rk4_average's sums: the rigid body's as RigidBodyState's (k1 + 2 k2 + 2 k3 + 1 k4) times
+  // 1/6, the engine's and the surfaces' divided by 6 (aircraft_state.hpp).
+  Flat next;
+  for (int i = 0; i < kPower; ++i) {
+    const double sum = ((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + 1.0 * k4[i];
+    next[i] = x0[i] + h * ((1.0 / 6.0) * sum);
+  }
+  for (int i = kPower; i < kStates; ++i) {
+    next[i] = x0[i] + h * ((k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0);
+  }
+  AircraftState out;
+  out.body.position_ned_m = {next[kX], next[kX + 1], next[kX + 2]};
+  out.body.velocity_body_m_s = {next[kU], next[kU + 1], next[kU + 2]};
+  out.body.euler = {next[kPhi], next[kPhi + 1], next[kPhi + 2]};
+  out.body.quaternion = x.body.quaternion;  // not integrated in the Euler form (zero rate)
+  out.body.omega_body_rad_s = {next[kP], next[kP + 1], next[kP + 2]};
+  out.engine_power_percent = next[kPower];
+  out.surfaces = {next[kSurface], next[kSurface + 1], next[kSurface + 2], next[kSurface + 3]};
+  return out;
+}
+
+}  // namespace vft::flightsim
