@@ -1,9 +1,9 @@
 // One RK4 step of the F-16 as the simulator flies it by default, fused: Stevens-Lewis aero,
 // Stevens-Lewis F100 engine (or none), the US Standard Atmosphere 1976, Euler-angle attitude,
 // any actuators, any mass properties and cg. AircraftModel selects it by itself for exactly these
-// parts (make() returns nullptr otherwise) and its rk4_step then runs this, so `vft sim`, trim
-// and screening fly it whenever the vehicle is that F-16; every other vehicle keeps the generic
-// path.
+// parts (make() returns nullptr otherwise) and its rk4_step then runs this, so `vft sim` (and
+// any Simulator) flies it whenever the vehicle is that F-16; every other vehicle (screening's
+// aircraft too, whose aero carries the loadout's increments) keeps the generic path.
 //
 // It evaluates the same equations as AircraftModel::rk4_step (same stages, the same anchored
 // functions of rigid_body/near_functions.hpp and standard_air_data_near), differing from it by

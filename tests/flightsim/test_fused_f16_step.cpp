@@ -33,6 +33,10 @@ TEST(FusedF16Step, SelectedForTheStevensLewisF16PartsOnly) {
   EXPECT_FALSE(make_f16_aircraft("stevens_lewis", "daveml").uses_fused_step());
   EXPECT_FALSE(AircraftModel(f16.parts(), f16_mass_properties(), AttitudeRepresentation::quaternion)
                    .uses_fused_step());
+  // As `vft sim` builds it (cli/sim_setup.cpp): the atmosphere by name.
+  AircraftParts by_name = f16.parts();
+  by_name.atmosphere = make_atmosphere("ussa1976");
+  EXPECT_TRUE(AircraftModel(by_name, f16_mass_properties(0.3)).uses_fused_step());
   AircraftParts other_air = f16.parts();
   other_air.atmosphere = make_atmosphere("stevens_lewis");
   EXPECT_FALSE(AircraftModel(other_air, f16_mass_properties()).uses_fused_step());
