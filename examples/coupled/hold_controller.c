@@ -34,7 +34,7 @@ static int hold_advance(void* instance, const vft_controller_input* in, vft_cont
 
 static void hold_destroy(void* instance) { (void)instance; }
 
-static const vft_controller_api hold_api = {VFT_CONTROLLER_ABI_VERSION, "hold", hold_create,
-                                            hold_initial_pose, hold_advance, hold_destroy};
+static const vft_controller_api hold_api = {VFT_CONTROLLER_ABI_VERSION, "hold",       hold_create,
+                                            hold_initial_pose,          hold_advance, hold_destroy};
 
 const vft_controller_api* vft_controller_entry(void) { return &hold_api; }
