@@ -8,12 +8,14 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "campaigns/shell_quote.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -26,6 +28,7 @@
 #include "surrogate/gaussian_process.hpp"
 #include "surrogate/jsbsim_export.hpp"
 #include "surrogate/model_file.hpp"
+#include "surrogate/store_increments.hpp"
 #include "surrogate/suggest.hpp"
 
 namespace vft::cli {
@@ -138,8 +141,81 @@ struct FitCommand {
   std::string loss = "huber", out_of_box = "clamp_warn_once", name;
   std::string family = "bspline", kernel = "matern52";
   bool asymmetric = false;
+  bool store_increments = false;
   int folds = 0;
 };
+
+std::string joined(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
+  return s;
+}
+
+// The store increments of every other store configuration of the clean selection's aircraft
+// (issue 9: a loadout never computed as a whole is estimated by superposition).
+void fit_store_increments(const FitCommand& o, db::Database& database, SurrogateAeroModel& clean,
+                          const FitOptions& opt, json& fit) {
+  if (o.sel.configuration.empty()) {
+    throw std::invalid_argument(
+        "--store-increments: --configuration names the clean configuration the increments are "
+        "taken over");
+  }
+  const auto configs = store_configurations(
+      database, o.sel.aircraft.empty() ? std::nullopt : std::optional<std::string>(o.sel.aircraft));
+  std::optional<std::string> aircraft;
+  for (const StoreConfiguration& c : configs) {
+    if (c.name != o.sel.configuration) continue;
+    if (!c.stores.empty()) {
+      throw std::invalid_argument(fmt::format(
+          "--store-increments: configuration '{}' carries stores ({}); the increments are taken "
+          "over a configuration without stores",
+          c.name, joined(c.stores, ", ")));
+    }
+    if (aircraft && *aircraft != c.aircraft) {
+      throw std::invalid_argument(fmt::format(
+          "--store-increments: configuration '{}' exists for {} and {}: give --aircraft", c.name,
+          *aircraft, c.aircraft));
+    }
+    aircraft = c.aircraft;
+  }
+  json incs = json::object();
+  const std::string sha = file_sha256(o.sel.db);
+  for (const StoreConfiguration& c : configs) {
+    if (c.stores.empty() || c.aircraft != aircraft.value_or(c.aircraft)) continue;
+    Selection sel = o.sel;
+    sel.configuration = c.name;
+    sel.aircraft = c.aircraft;
+    sel.loadout.clear();
+    const DatabaseData d = dataset_from_database(database, filter_of(sel));
+    FitSummary summary;
+    StoreIncrementModel inc =
+        fit_store_increment(clean.model(), c.name, c.stores, d.data, o.asymmetric, opt, &summary);
+    inc.source.description = d.description;
+    inc.source.sha256 = sha;
+    std::vector<std::string> vars;
+    for (const Axis& a : inc.model.axes()) vars.push_back(file_name(a.variable));
+    std::cout << fmt::format(
+        "increment {} ({}): {} static points, {} derivatives, over {}{}, {:.2f} s\n", c.name,
+        joined(c.stores, ", "), d.data.points.size(), d.data.derivatives.size(), joined(vars, ", "),
+        inc.symmetric_configuration ? "" : " (asymmetric)", summary.seconds);
+    json parts = json::object();
+    for (const auto& p : summary.parts) {
+      parts[p.name] = {
+          {"points", p.points}, {"parameters", p.parameters}, {"rms", p.rms}, {"range", p.range}};
+      std::cout << fmt::format("  {:<10} {:>6} points  RMS {:.4g} (increment range {:.4g})\n",
+                               p.name, p.points, p.rms, p.range);
+    }
+    incs[c.name] = {{"stores", c.stores},
+                    {"variables", vars},
+                    {"symmetric_configuration", inc.symmetric_configuration},
+                    {"parts", parts}};
+    clean.mutable_store_increments().push_back(std::move(inc));
+  }
+  if (clean.store_increments().empty()) {
+    std::cout << "warning   --store-increments: the database has no configuration with stores\n";
+  }
+  fit["store_increments"] = incs;
+}
 
 void run_fit(const FitCommand& o) {
   db::Database database(o.sel.db, false);
@@ -204,6 +280,14 @@ void run_fit(const FitCommand& o) {
     fit["cross_validation"] = {{"folds", o.folds}, {"errors", errors_json(cv)}};
     print_errors(fmt::format("{}-fold cross-validation", o.folds), cv);
   }
+  if (o.store_increments) {
+    if (gp) {
+      throw std::invalid_argument(
+          "--store-increments: store increments are B-splines over a B-spline clean model "
+          "(not built for --family gaussian_process)");
+    }
+    fit_store_increments(o, database, *bs, opt, fit);
+  }
   if (gp) {
     write_model_file(o.out, *gp, fit);
   } else {
@@ -217,10 +301,30 @@ struct EvalCommand {
   double alpha_deg = 0, beta_deg = 0, mach = 0, p_hat = 0, q_hat = 0, r_hat = 0;
   double elevator_deg = 0, aileron_deg = 0, rudder_deg = 0;
   bool jacobian = false, as_json = false;
+  std::vector<std::string> stores;  // a loadout: "station=store"
 };
 
 void run_eval(const EvalCommand& o) {
-  const std::shared_ptr<const AeroModel> model = read_aero_model_file(o.model);
+  std::shared_ptr<const AeroModel> model = read_aero_model_file(o.model);
+  std::shared_ptr<const LoadoutAeroModel> loadout;
+  if (!o.stores.empty()) {
+    auto clean = std::dynamic_pointer_cast<const SurrogateAeroModel>(model);
+    if (!clean) {
+      throw InputError({o.model, std::nullopt, std::nullopt, "family"},
+                       "--store needs a B-spline model with store increments");
+    }
+    std::vector<std::string> keys;
+    for (const std::string& st : o.stores) {
+      const auto eq = st.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == st.size()) {
+        throw std::invalid_argument(fmt::format("--store '{}': expected STATION=STORE", st));
+      }
+      // "4=tank@0.5": a fuel fraction is not part of the match.
+      keys.push_back(store_key(st.substr(0, eq), st.substr(eq + 1, st.find('@') - eq - 1)));
+    }
+    loadout = std::make_shared<const LoadoutAeroModel>(clean, keys);
+    model = loadout;
+  }
   const AeroModel& m = *model;
   const auto* gp = dynamic_cast<const GaussianProcessAeroModel*>(model.get());
   AeroInput in;
@@ -237,6 +341,13 @@ void run_eval(const EvalCommand& o) {
   const double v[6] = {c.CX, c.CY, c.CZ, c.Cl, c.Cm, c.Cn};
   json j;
   for (int k = 0; k < 6; ++k) j[std::string(coefficient_name(k))] = v[k];
+  if (loadout) {
+    const IncrementSelection& sel = loadout->selection();
+    j["increment"] = {{"basis", std::string(to_string(sel.basis))},
+                      {"estimated", sel.estimated()},
+                      {"description", loadout->increment().describe()},
+                      {"missing", sel.missing}};
+  }
   std::array<double, kCoefficientCount> sd{};
   if (gp != nullptr) {
     const auto var = gp->model().variance(in);
@@ -259,6 +370,13 @@ void run_eval(const EvalCommand& o) {
     std::cout << j.dump(1) << '\n';
     return;
   }
+  if (loadout) {
+    std::cout << "loadout   " << loadout->increment().describe()
+              << (loadout->selection().estimated()
+                      ? "  [ESTIMATED: superposition of single-store increments, no interference]"
+                      : "")
+              << '\n';
+  }
   for (int k = 0; k < 6; ++k) {
     std::cout << fmt::format("{:<3} {:.10g}", coefficient_name(k), v[k]);
     if (gp != nullptr) std::cout << fmt::format("  (sd {:.4g})", sd[static_cast<std::size_t>(k)]);
@@ -274,16 +392,70 @@ struct ReportCommand {
   std::string model, out;
   Selection sel;
   int folds = 5;
-  bool asymmetric = false;
+  bool asymmetric = false, no_plots = false;
   double smoothing = 1e-4, robust_scale = 0.02;
   std::string loss = "huber";
 };
+
+// One CSV row per stored data point (not the mirror images) of a configuration: inputs, data and
+// model, for scripts/plots/surrogate_report.py.
+void append_points_csv(std::string& csv, const std::string& configuration, const AeroModel& m,
+                       const std::vector<StaticPoint>& points) {
+  for (const StaticPoint& p : points) {
+    const AeroCoefficients c = m.evaluate(p.input);
+    const double model[6] = {c.CX, c.CY, c.CZ, c.Cl, c.Cm, c.Cn};
+    csv += fmt::format("\"{}\",{:.17g},{:.17g},{:.17g}", configuration,
+                       p.input.alpha_rad / units::deg, p.input.beta_rad / units::deg, p.input.mach);
+    for (std::size_t k = 0; k < 6; ++k) {
+      if (std::isnan(p.value[k])) {
+        csv += ",,";
+      } else {
+        csv += fmt::format(",{:.17g},{:.17g}", p.value[k], model[k]);
+      }
+    }
+    csv += '\n';
+  }
+}
+
+// The PNG plots beside the report (Debian's python3-matplotlib; VFT_PYTHON overrides the
+// interpreter): their file names, relative to the report's folder, or empty when they failed.
+json write_report_plots(const std::filesystem::path& report, const std::string& csv) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::absolute(report).parent_path();
+  const std::string stem = report.stem().string();
+  const fs::path points = dir / (stem + "_points.csv");
+  {
+    std::ofstream f(points);
+    f << "configuration,alpha_deg,beta_deg,mach";
+    for (int k = 0; k < 6; ++k)
+      f << ',' << coefficient_name(k) << "_data," << coefficient_name(k) << "_model";
+    f << '\n' << csv;
+    if (!f) throw std::runtime_error("cannot write " + points.string());
+  }
+  const char* env_python = std::getenv("VFT_PYTHON");  // NOLINT(concurrency-mt-unsafe)
+  const std::string python = env_python && *env_python ? env_python : "/usr/bin/python3";
+  const std::string cmd = fmt::format(
+      "{} {} {} {} 2>&1", campaigns::shell_quote(python),
+      campaigns::shell_quote(std::string(VFT_SOURCE_DIR) + "/scripts/plots/surrogate_report.py"),
+      campaigns::shell_quote(points.string()), campaigns::shell_quote((dir / stem).string()));
+  json plots = {{"points_csv", points.filename().string()}};
+  if (std::system(cmd.c_str()) != 0) {  // NOLINT(concurrency-mt-unsafe)
+    std::cerr << "vft surrogate report: warning: the PNG plots failed (" << python
+              << " with matplotlib is needed); the JSON report is written\n";
+    plots["error"] = "the plotting script failed";
+    return plots;
+  }
+  plots["data_vs_model"] = stem + "_data_vs_model.png";
+  plots["residuals"] = stem + "_residuals.png";
+  return plots;
+}
 
 void run_report(const ReportCommand& o) {
   const std::shared_ptr<const AeroModel> model = read_aero_model_file(o.model);
   const AeroModel& m = *model;
   db::Database database(o.sel.db, false);
   DatabaseData d = dataset_from_database(database, filter_of(o.sel));
+  const std::vector<StaticPoint> stored = d.data.points;
   if (!o.asymmetric) add_mirror_images(d.data);
   json report = {{"format", "vft-surrogate-report"},
                  {"version", 1},
@@ -294,6 +466,9 @@ void run_report(const ReportCommand& o) {
   const ErrorStats on_data = measure_errors(m, d.data.points);
   report["errors_on_selection"] = errors_json(on_data);
   print_errors("model on the selection", on_data);
+  std::string csv;
+  append_points_csv(csv, o.sel.configuration.empty() ? "selection" : o.sel.configuration, m,
+                    stored);
   if (o.folds > 1) {
     const ErrorStats cv = cross_validate(spec_of_model(m, !o.asymmetric), d.data,
                                          fit_options(o.smoothing, o.loss, o.robust_scale), o.folds);
@@ -301,8 +476,39 @@ void run_report(const ReportCommand& o) {
     print_errors(fmt::format("{}-fold cross-validation (the model's structure refitted)", o.folds),
                  cv);
   }
+  // Each store increment against its own configuration's data (the clean model plus it).
+  if (auto clean = std::dynamic_pointer_cast<const SurrogateAeroModel>(model);
+      clean && !clean->store_increments().empty()) {
+    json incs = json::array();
+    for (const StoreIncrementModel& inc : clean->store_increments()) {
+      json ji = {{"configuration", inc.configuration}, {"stores", inc.stores}};
+      Selection sel = o.sel;
+      sel.configuration = inc.configuration;
+      sel.loadout.clear();
+      try {
+        const DatabaseData cd = dataset_from_database(database, filter_of(sel));
+        const LoadoutAeroModel lm(clean, inc.stores);
+        const ErrorStats e = measure_errors(lm, cd.data.points);
+        ji["basis"] = std::string(to_string(lm.selection().basis));
+        ji["errors_on_configuration"] = errors_json(e);
+        print_errors(fmt::format("clean model + increment of {} ({}) on its data",
+                                 inc.configuration, joined(inc.stores, ", ")),
+                     e);
+        append_points_csv(csv, inc.configuration, lm, cd.data.points);
+      } catch (const InputError&) {
+        ji["note"] = "no current ok static results of this configuration in the selection";
+      }
+      incs.push_back(ji);
+    }
+    report["store_increments"] = incs;
+  }
+  if (!o.no_plots) report["plots"] = write_report_plots(o.out, csv);
   std::ofstream(o.out) << report.dump(1) << '\n';
   std::cout << "wrote     " << o.out << '\n';
+  if (report.contains("plots") && report["plots"].contains("data_vs_model")) {
+    std::cout << "plots     " << report["plots"]["data_vs_model"].get<std::string>() << ", "
+              << report["plots"]["residuals"].get<std::string>() << '\n';
+  }
 }
 
 struct ExportCommand {
@@ -454,6 +660,9 @@ void register_surrogate_commands(CLI::App& app) {
   f->add_flag("--asymmetric", fit->asymmetric,
               "no symmetry in beta (an asymmetric configuration); default: CY, Cl, Cn odd");
   f->add_option("--folds", fit->folds, "k-fold cross-validation into the model file (0: none)");
+  f->add_flag("--store-increments", fit->store_increments,
+              "also fit every store configuration of the aircraft as an increment over this "
+              "(clean) configuration");
   f->add_option("--family", fit->family, "bspline or gaussian_process (gp)")
       ->check(CLI::IsMember({"bspline", "gaussian_process", "gp"}))
       ->capture_default_str();
@@ -474,6 +683,10 @@ void register_surrogate_commands(CLI::App& app) {
   e->add_option("--elevator-deg", ev->elevator_deg);
   e->add_option("--aileron-deg", ev->aileron_deg);
   e->add_option("--rudder-deg", ev->rudder_deg);
+  e->add_option("--store", ev->stores,
+                "a loadout's store STATION=STORE (repeatable or comma-separated): the clean model "
+                "plus its store increments (superposition when never fitted as a whole)")
+      ->delimiter(',');
   e->add_flag("--jacobian", ev->jacobian, "also the analytic derivatives");
   e->add_flag("--json", ev->as_json, "JSON output");
   e->callback([ev] { run_eval(*ev); });
@@ -485,6 +698,7 @@ void register_surrogate_commands(CLI::App& app) {
   r->add_option("-o,--out", rep->out, "report file (JSON)")->required();
   r->add_option("--folds", rep->folds, "cross-validation folds (0: none)")->capture_default_str();
   r->add_flag("--asymmetric", rep->asymmetric, "no symmetry in beta");
+  r->add_flag("--no-plots", rep->no_plots, "skip the PNG plots (data vs model, residuals)");
   r->callback([rep] { run_report(*rep); });
 
   auto ex = std::make_shared<ExportCommand>();
