@@ -4,6 +4,8 @@
 // coupled CFD cases for what was flagged.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +13,7 @@
 
 #include "campaigns/shell_quote.hpp"
 #include "cli/commands.hpp"
+#include "core/error.hpp"
 #include "core/progress.hpp"
 #include "flightsim/f16_models.hpp"
 #include "flightsim/screening/loadout_matrix_file.hpp"
@@ -18,6 +21,7 @@
 #include "flightsim/screening/rerun_campaign.hpp"
 #include "flightsim/screening/screening_runner.hpp"
 #include "surrogate/model_file.hpp"
+#include "surrogate/store_increments.hpp"
 
 namespace vft::cli {
 
@@ -35,12 +39,71 @@ struct ScreenOptions {
   bool no_html = false;
 };
 
+// Store increments from a surrogate model file's store increments (`vft surrogate fit
+// --store-increments`): the exact configuration when it was fitted ("measured"), else the sum of
+// the single-store increments ("estimated"). Built here because flightsim never reads surrogate
+// files; handed in through flightsim's StoreIncrementSource.
+class SurrogateIncrementSource final : public scr::StoreIncrementSource {
+ public:
+  SurrogateIncrementSource(std::shared_ptr<const surrogate::SurrogateAeroModel> model,
+                           std::string file)
+      : model_(std::move(model)), file_(std::move(file)) {}
+  std::string description() const override { return file_; }
+  scr::SourcedIncrement loadout_increment(const Loadout& loadout) const override {
+    std::vector<std::string> keys;
+    for (const StoreLoad& s : loadout.stores)
+      keys.push_back(surrogate::store_key(s.station, s.store));
+    auto inc = std::make_shared<const surrogate::LoadoutIncrementModel>(model_, keys);
+    scr::SourcedIncrement out;
+    out.basis = std::string(surrogate::to_string(inc->selection().basis));
+    out.missing = inc->selection().missing;
+    out.description = "surrogate " + inc->describe();
+    if (!inc->selection().parts.empty()) out.increment = inc;
+    return out;
+  }
+
+ private:
+  std::shared_ptr<const surrogate::SurrogateAeroModel> model_;
+  std::string file_;
+};
+
+bool same_reference(const ReferenceGeometry& a, const ReferenceGeometry& b) {
+  const auto close = [](double x, double y) {
+    return std::abs(x - y) <= 1e-6 * std::max({1.0, std::abs(x), std::abs(y)});
+  };
+  return close(a.area_m2, b.area_m2) && close(a.span_m, b.span_m) && close(a.chord_m, b.chord_m) &&
+         (a.moment_reference_m - b.moment_reference_m).norm() <= 1e-6;
+}
+
 scr::ScreeningModels load_models(const scr::ScreeningSpec& spec) {
-  if (!spec.surrogate_file) return scr::table_models(spec);
   scr::ScreeningModels m;
-  // Either family of model file (B-spline or Gaussian process), as a core AeroModel.
-  m.clean_aero = surrogate::read_aero_model_file(*spec.surrogate_file);
-  m.engine = flightsim::make_f16_engine(spec.engine);
+  if (spec.surrogate_file) {
+    // Either family of model file (B-spline or Gaussian process), as a core AeroModel.
+    m.clean_aero = surrogate::read_aero_model_file(*spec.surrogate_file);
+    m.engine = flightsim::make_f16_engine(spec.engine);
+  } else {
+    m = scr::table_models(spec);
+  }
+  if (spec.increments_file) {
+    const std::string file = spec.increments_file->string();
+    auto model = std::make_shared<const surrogate::SurrogateAeroModel>(
+        surrogate::read_model_file(*spec.increments_file));
+    if (model->store_increments().empty()) {
+      throw InputError({file, std::nullopt, std::nullopt, "store_increments"},
+                       "the model holds no store increments (fit it with `vft surrogate fit "
+                       "--store-increments`)");
+    }
+    // The increments are coefficients about the surrogate's reference; they add to the clean
+    // model's only when both use the same one.
+    if (!same_reference(model->reference(), m.clean_aero->reference())) {
+      throw InputError({file, std::nullopt, std::nullopt, "reference"},
+                       fmt::format("the increments' reference geometry (S {:g} m2, b {:g} m, c "
+                                   "{:g} m) differs from the clean model's ({})",
+                                   model->reference().area_m2, model->reference().span_m,
+                                   model->reference().chord_m, m.clean_aero->name()));
+    }
+    m.increments = std::make_shared<const SurrogateIncrementSource>(model, file);
+  }
   return m;
 }
 
@@ -55,10 +118,11 @@ void run_screen(const ScreenOptions& o) {
   const fs::path out = fs::absolute(o.out).lexically_normal();
   fs::create_directories(out / "histories");
   const auto tasks = static_cast<std::int64_t>(spec.loadouts.size() * spec.conditions.size());
-  std::cout << fmt::format("screening '{}': {} loadouts x {} conditions x {} maneuvers, aero {}\n",
-                           spec.name, spec.loadouts.size(), spec.conditions.size(),
-                           spec.maneuvers.size(),
-                           spec.surrogate_file ? spec.surrogate_file->string() : spec.aero_model);
+  std::cout << fmt::format(
+      "screening '{}': {} loadouts x {} conditions x {} maneuvers, aero {}, store increments {}\n",
+      spec.name, spec.loadouts.size(), spec.conditions.size(), spec.maneuvers.size(),
+      spec.surrogate_file ? spec.surrogate_file->string() : spec.aero_model,
+      models.increments ? models.increments->description() : "from the loadout matrix file");
 
   scr::ScreeningResults results;
   {

@@ -159,6 +159,10 @@ void lm_read_aero(const TomlTable& root, ScreeningSpec& spec, const fs::path& ba
   } else {
     spec.aero_model = t->choice_or("model", f16_aero_model_names(), spec.aero_model);
   }
+  if (t->contains("increments")) {
+    spec.increments_file =
+        lm_existing_file(*t, "increments", base, "surrogate model file with store increments");
+  }
   spec.engine = t->choice_or("engine", f16_engine_names(), spec.engine);
   spec.flcs = t->choice_or("flcs", {"f16", "lqr"}, spec.flcs);
 }
@@ -166,6 +170,11 @@ void lm_read_aero(const TomlTable& root, ScreeningSpec& spec, const fs::path& ba
 void lm_read_increments(const TomlTable& root, ScreeningSpec& spec) {
   std::set<std::string> seen;
   for (const auto& t : root.table_array("increments")) {
+    if (spec.increments_file) {
+      throw t.error("stores",
+                    "[aero] increments already names the source of the store increments (a "
+                    "surrogate model file); give either it or [[increments]] tables");
+    }
     StoreIncrement inc;
     const Loadout l = lm_read_store_list(t, "stores", spec.aircraft);
     if (l.stores.empty()) throw t.error("stores", "expected at least one STATION=STORE");
@@ -249,7 +258,10 @@ void lm_read_flags(const TomlTable& root, ScreeningSpec& spec) {
 
 void lm_read_rerun(const TomlTable& root, ScreeningSpec& spec, const fs::path& base) {
   auto t = root.optional_table("rerun");
-  spec.rerun.database = lm_resolve(base, spec.name + ".db");
+  // No default here: the rerun database belongs with the screening's outputs (`vft screen -o
+  // DIR` puts it in DIR), not beside the loadout matrix file, which may sit in a read-only
+  // examples folder. A given `database` is relative to the file, like every path in it.
+  spec.rerun.database.clear();
   if (!t) return;
   if (t->contains("database")) spec.rerun.database = lm_resolve(base, t->string("database"));
   if (t->contains("mesh_file")) {

@@ -70,16 +70,21 @@ std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResult
     throw std::invalid_argument("no [rerun] mesh_file: the rerun campaign needs a mesh");
   }
   const std::vector<RerunCase> cases = rerun_cases(spec, results);
+  // Without `[rerun] database`, the campaign's database sits with its run state, in the
+  // screening's output folder (work_dir's parent).
+  const std::filesystem::path database = spec.rerun.database.empty()
+                                             ? work_dir.parent_path() / (spec.name + ".db")
+                                             : spec.rerun.database;
   std::string s = fmt::format(
       "# Rerun campaign written by `vft screen` from {}: coupled CFD runs (kind \"coupled\") of\n"
       "# the flagged loadouts, for the maneuvers that flagged them, at the conditions where they\n"
       "# flagged, started from the screening's trim (alpha, throttle). Check it with\n"
       "# `vft campaign plan`; docs/screening.md explains how the cases were chosen.\n\n",
       spec.source.filename().string());
-  s += fmt::format(
-      "[campaign]\nname = {}\naircraft = {}\ndatabase = {}\nwork_dir = {}\n\n",
-      rerun_toml_string(spec.name + "_rerun"), rerun_toml_string(spec.aircraft_file.string()),
-      rerun_toml_string(spec.rerun.database.string()), rerun_toml_string(work_dir.string()));
+  s += fmt::format("[campaign]\nname = {}\naircraft = {}\ndatabase = {}\nwork_dir = {}\n\n",
+                   rerun_toml_string(spec.name + "_rerun"),
+                   rerun_toml_string(spec.aircraft_file.string()),
+                   rerun_toml_string(database.string()), rerun_toml_string(work_dir.string()));
   s += fmt::format("[mesh]\nfile = {}\naxes = {}\n",
                    rerun_toml_string(spec.rerun.mesh_file.string()),
                    rerun_toml_string(spec.rerun.mesh_axes));

@@ -33,8 +33,13 @@ std::unique_ptr<AircraftModel> sc_build_aircraft(const ScreeningSpec& spec,
                                                  const ScreeningModels& models, const Loadout& l,
                                                  const MassProperties& mass) {
   AircraftParts parts;
-  parts.aero =
-      std::make_shared<IncrementedAero>(models.clean_aero, loadout_increment(spec.increments, l));
+  if (models.increments) {
+    parts.aero =
+        std::make_shared<SummedAero>(models.clean_aero, models.increments->loadout_increment(l));
+  } else {
+    parts.aero =
+        std::make_shared<IncrementedAero>(models.clean_aero, loadout_increment(spec.increments, l));
+  }
   parts.engine = models.engine;
   parts.atmosphere = make_atmosphere("ussa1976");
   parts.actuators = ActuatorSet::f16();
@@ -138,7 +143,8 @@ void sc_score(ConditionResult& r) {
 
 }  // namespace
 
-LoadoutSummary summarize_loadout(const ScreeningSpec& spec, const Loadout& loadout) {
+LoadoutSummary summarize_loadout(const ScreeningSpec& spec, const Loadout& loadout,
+                                 const ScreeningModels& models) {
   LoadoutSummary s;
   s.loadout = loadout;
   s.mass = loadout_mass_properties(spec.aircraft, loadout);
@@ -147,9 +153,15 @@ LoadoutSummary summarize_loadout(const ScreeningSpec& spec, const Loadout& loado
   const InertiaComponents a = s.mass.components(), b = clean.components();
   s.inertia_change = {a.xx - b.xx, a.yy - b.yy, a.zz - b.zz, a.xy - b.xy, a.xz - b.xz, a.yz - b.yz};
   s.lateral_cg_m = s.mass.cg_m.y();
-  const LoadoutIncrement inc = loadout_increment(spec.increments, loadout);
-  s.increment_basis = inc.basis;
-  s.increment_missing = inc.missing;
+  if (models.increments) {
+    const SourcedIncrement inc = models.increments->loadout_increment(loadout);
+    s.increment_basis = inc.basis;
+    s.increment_missing = inc.missing;
+  } else {
+    const LoadoutIncrement inc = loadout_increment(spec.increments, loadout);
+    s.increment_basis = inc.basis;
+    s.increment_missing = inc.missing;
+  }
   return s;
 }
 

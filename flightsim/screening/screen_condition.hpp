@@ -11,17 +11,22 @@
 #include "flightsim/propulsion/engine.hpp"
 #include "flightsim/screening/screening_result.hpp"
 #include "flightsim/screening/screening_spec.hpp"
+#include "flightsim/screening/store_increments.hpp"
 #include "flightsim/simulation/time_history.hpp"
 
 namespace vft::flightsim::screening {
 
-// What every task shares (read-only): the clean aero model and the engine.
+// What every task shares (read-only): the clean aero model, the engine and, when the store
+// increments do not come from the loadout matrix file's tables, their source (then the file's
+// [[increments]] are not used).
 struct ScreeningModels {
   std::shared_ptr<const AeroModel> clean_aero;
   std::shared_ptr<const Engine> engine;
+  std::shared_ptr<const StoreIncrementSource> increments;
 };
 
-LoadoutSummary summarize_loadout(const ScreeningSpec& spec, const Loadout& loadout);
+LoadoutSummary summarize_loadout(const ScreeningSpec& spec, const Loadout& loadout,
+                                 const ScreeningModels& models = {});
 
 ConditionResult screen_condition(const ScreeningSpec& spec, const ScreeningModels& models,
                                  std::size_t loadout, std::size_t condition);

@@ -46,7 +46,7 @@ struct LoadoutSummary {
   Eigen::Vector3d cg_shift_m = Eigen::Vector3d::Zero();  // from the clean aircraft's cg
   InertiaComponents inertia_change;                      // minus the clean aircraft's
   double lateral_cg_m = 0;                               // cg y: lateral asymmetry
-  std::string increment_basis;                           // clean, given, estimated, none
+  std::string increment_basis;                           // clean, given, measured, estimated, none
   std::vector<std::string> increment_missing;
 };
 

@@ -17,13 +17,14 @@ ScreeningModels table_models(const ScreeningSpec& spec) {
   if (spec.surrogate_file) {
     throw std::invalid_argument("the screening's aero is a surrogate model file: load it first");
   }
-  return {make_f16_aero(spec.aero_model), make_f16_engine(spec.engine)};
+  return {make_f16_aero(spec.aero_model), make_f16_engine(spec.engine), nullptr};
 }
 
 ScreeningResults run_screening(const ScreeningSpec& spec, const ScreeningModels& models,
                                const RunnerOptions& options) {
   ScreeningResults out;
-  for (const auto& l : spec.loadouts) out.loadouts.push_back(summarize_loadout(spec, l.loadout));
+  for (const auto& l : spec.loadouts)
+    out.loadouts.push_back(summarize_loadout(spec, l.loadout, models));
   const std::size_t nc = spec.conditions.size();
   const std::size_t total = spec.loadouts.size() * nc;
   out.conditions.resize(total);

@@ -71,7 +71,7 @@ struct FlagOptions {
 };
 
 struct RerunOptions {
-  std::filesystem::path database;   // absolute
+  std::filesystem::path database;   // absolute; empty: <name>.db in the output folder
   std::filesystem::path mesh_file;  // absolute; empty: no campaign written
   std::string mesh_axes = "x_aft_z_up";
   std::map<std::string, std::string> markers;
@@ -90,6 +90,9 @@ struct ScreeningSpec {
   // never reads surrogate files).
   std::string aero_model = "stevens_lewis";
   std::optional<std::filesystem::path> surrogate_file;
+  // Store increments from a surrogate model file's store increments (loaded by the caller, handed
+  // in as ScreeningModels::increments) instead of the [[increments]] tables.
+  std::optional<std::filesystem::path> increments_file;
   std::string engine = "stevens_lewis";
   std::string flcs = "f16";
   std::vector<StoreIncrement> increments;

@@ -169,4 +169,30 @@ AeroJacobian IncrementedAero::jacobian(const AeroInput& in) const {
   return j;
 }
 
+SummedAero::SummedAero(std::shared_ptr<const AeroModel> clean, SourcedIncrement increment)
+    : clean_(std::move(clean)), increment_(std::move(increment)) {}
+
+std::string SummedAero::name() const {
+  return clean_->name() + " + store increments (" + increment_.description + ")";
+}
+
+AeroCoefficients SummedAero::evaluate(const AeroInput& in) const {
+  AeroCoefficients c = clean_->evaluate(in);
+  if (!increment_.increment) return c;
+  const AeroCoefficients d = increment_.increment->evaluate(in);
+  c.CX += d.CX;
+  c.CY += d.CY;
+  c.CZ += d.CZ;
+  c.Cl += d.Cl;
+  c.Cm += d.Cm;
+  c.Cn += d.Cn;
+  return c;
+}
+
+AeroJacobian SummedAero::jacobian(const AeroInput& in) const {
+  AeroJacobian j = clean_->jacobian(in);
+  if (increment_.increment) j += increment_.increment->jacobian(in);
+  return j;
+}
+
 }  // namespace vft::flightsim::screening

@@ -39,6 +39,39 @@ LoadoutIncrement loadout_increment(const std::vector<StoreIncrement>& increments
 // The values of one increment table at alpha (linear, held beyond the ends).
 IncrementValues increment_at(const StoreIncrement& inc, double alpha_rad);
 
+// A source of store increments other than the loadout matrix file's tables, built by the caller
+// and handed in through ScreeningModels: `vft screen` builds one from the store increments of a
+// surrogate model file (`[aero] increments`), since flightsim never reads surrogate or database
+// files. Called from the screening's threads: implementations must be thread-safe (const).
+struct SourcedIncrement {
+  std::shared_ptr<const AeroModel> increment;  // its coefficients are increments; null: none
+  std::string basis;                 // "clean", "measured", "estimated" (superposition), "none"
+  std::vector<std::string> missing;  // "5=tank_300gal": stores without data
+  std::string description;           // what it is made of, for the model's name
+};
+
+class StoreIncrementSource {
+ public:
+  virtual ~StoreIncrementSource() = default;
+  virtual std::string description() const = 0;  // e.g. the model file
+  virtual SourcedIncrement loadout_increment(const Loadout& loadout) const = 0;
+};
+
+// The clean model plus an increment model: coefficients and Jacobians summed (the increment's
+// coefficients are about the clean model's moment reference: the source's job).
+class SummedAero final : public AeroModel {
+ public:
+  SummedAero(std::shared_ptr<const AeroModel> clean, SourcedIncrement increment);
+  std::string name() const override;
+  ReferenceGeometry reference() const override { return clean_->reference(); }
+  AeroCoefficients evaluate(const AeroInput& in) const override;
+  AeroJacobian jacobian(const AeroInput& in) const override;
+
+ private:
+  std::shared_ptr<const AeroModel> clean_;
+  SourcedIncrement increment_;
+};
+
 // The clean model plus a loadout's increment: dCX, dCZ, dCm, dCY0, dCl0, dCn0 added as they
 // are, the derivative increments times beta (about the clean model's moment reference).
 class IncrementedAero final : public AeroModel {

@@ -78,6 +78,23 @@ TEST(LoadoutMatrixFile, IncrementColumnOfTheWrongLength) {
   EXPECT_EQ(w.line, line_of(text, "dCm = [0.1]"));
 }
 
+TEST(LoadoutMatrixFile, IncrementsFromASurrogateFileOrTablesNotBoth) {
+  // Any existing file passes the reader (the command reads the model): the aircraft file here.
+  const std::string aero = "\n[aero]\nincrements = \"" + testing::aircraft_path() + "\"\n";
+  const ScreeningSpec s = parse(matrix_text("list = [ { stores = [] } ]\n", aero));
+  ASSERT_TRUE(s.increments_file.has_value());
+  EXPECT_EQ(s.increments_file->string(), testing::aircraft_path());
+  EXPECT_TRUE(s.increments.empty());
+  const std::string both =
+      matrix_text("list = [ { stores = [] } ]\n", aero + testing::kUnstableIncrement);
+  const Where w = error_of(both);
+  EXPECT_EQ(w.key, "increments[0].stores");
+  EXPECT_EQ(error_of(matrix_text("list = [ { stores = [] } ]\n",
+                                 "\n[aero]\nincrements = \"no-such-model.json\"\n"))
+                .key,
+            "aero.increments");
+}
+
 TEST(LoadoutMatrixFile, BothOrNeitherLoadoutForm) {
   EXPECT_EQ(error_of(matrix_text("symmetric_only = true\n")).key, "loadouts");
 }

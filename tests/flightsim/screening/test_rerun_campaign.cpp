@@ -78,6 +78,12 @@ TEST(RerunCampaign, ChoosesTheManeuversThatFlagged) {
   EXPECT_NE(text.find("maneuver_parameters = { ramp_s = 3.0 }"), std::string::npos) << text;
   EXPECT_NE(text.find("# not rerun:"), std::string::npos);
   EXPECT_NE(text.find("alpha_deg = 3.0"), std::string::npos) << text;
+  // No [rerun] database: the campaign's database goes with the outputs (work_dir's folder), not
+  // beside the loadout matrix file; a given one is used as it is.
+  EXPECT_NE(text.find("database = \"/tmp/" + spec.name + ".db\""), std::string::npos) << text;
+  with_mesh.rerun.database = "/data/rerun.db";
+  EXPECT_NE(rerun_campaign_text(with_mesh, res, "/tmp/work").find("database = \"/data/rerun.db\""),
+            std::string::npos);
   EXPECT_THROW((void)rerun_campaign_text(spec, res, "/tmp/work"), std::invalid_argument);
 }
 

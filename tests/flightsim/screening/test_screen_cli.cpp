@@ -81,6 +81,9 @@ TEST_F(ScreenCli, ExampleScreensAndItsRerunCampaignPlans) {
   ASSERT_TRUE(fs::exists(campaign)) << run.output;
   const std::string text = read(campaign);
   EXPECT_NE(text.find("kind = \"coupled\""), std::string::npos);
+  // No [rerun] database in the example: the campaign's database goes with the outputs.
+  EXPECT_NE(text.find("database = \"" + (out / "f16_stores.db").string() + "\""), std::string::npos)
+      << text;
   const auto plan = vft({"campaign", "plan", campaign.string()});
   ASSERT_TRUE(plan.status.ok()) << plan.output << "\n--- campaign ---\n" << text;
   EXPECT_NE(plan.output.find("coupled"), std::string::npos) << plan.output;
