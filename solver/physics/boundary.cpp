@@ -200,6 +200,48 @@ void boundary_flux_jacobian_ale(BoundaryKind kind, const BoundaryData& data, con
   }
 }
 
+State transpiration_wall_flux(const State& interior, const Vector3& area_normal, double grid_flux,
+                              const Vector3& deflected_normal, const Vector3& surface_velocity,
+                              const Gas& gas) noexcept {
+  const double area2 = dot(area_normal, area_normal);
+  Primitive b = to_primitive(interior, gas);
+  Vector3 relative{};
+  for (int d = 0; d < 3; ++d) {
+    relative[d] = b.velocity[d] - grid_flux * area_normal[d] / area2 - surface_velocity[d];
+  }
+  const double vm = dot(relative, deflected_normal);
+  for (int d = 0; d < 3; ++d) b.velocity[d] -= vm * deflected_normal[d];
+  State f = physical_flux(b, area_normal, gas);
+  if (grid_flux != 0.0) {
+    const State ub = to_conservative(b, gas);
+    for (int k = 0; k < 5; ++k) f[k] -= grid_flux * ub[k];
+  }
+  return f;
+}
+
+void transpiration_wall_flux_jacobian(const State& interior, const Vector3& area_normal,
+                                      double grid_flux, const Vector3& deflected_normal,
+                                      const Vector3& surface_velocity, const Gas& gas,
+                                      Block& d_interior) noexcept {
+  const Primitive w = to_primitive(interior, gas);
+  const double momentum_scale =
+      w.rho * (std::sqrt(dot(w.velocity, w.velocity)) + sound_speed(w, gas));
+  const double scale[5] = {w.rho, momentum_scale, momentum_scale, momentum_scale, interior[4]};
+  constexpr double relative_step = 1e-5;
+  for (int k = 0; k < 5; ++k) {
+    const double h = relative_step * scale[k];
+    State plus = interior;
+    State minus = interior;
+    plus[k] += h;
+    minus[k] -= h;
+    const State fp = transpiration_wall_flux(plus, area_normal, grid_flux, deflected_normal,
+                                             surface_velocity, gas);
+    const State fm = transpiration_wall_flux(minus, area_normal, grid_flux, deflected_normal,
+                                             surface_velocity, gas);
+    for (int i = 0; i < 5; ++i) d_interior(i, k) = (fp[i] - fm[i]) / (2.0 * h);
+  }
+}
+
 double update_outflow_pressure(double current_pressure, double measured_mass_flow,
                                double target_mass_flow, double relaxation) {
   if (!(std::isfinite(current_pressure) && current_pressure > 0)) {

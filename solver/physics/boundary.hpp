@@ -77,6 +77,28 @@ void boundary_flux_jacobian_ale(BoundaryKind kind, const BoundaryData& data, con
                                 const Vector3& area_normal, double grid_flux, const Gas& gas,
                                 Block& d_interior) noexcept;
 
+// A slip wall deflected by transpiration (a control surface): the geometry stays, but the flow
+// sees the wall's unit normal rotated to `deflected_normal` and the wall moving with
+// `surface_velocity` (m/s, from the deflection rate). The boundary state keeps the interior
+// density and pressure and takes the interior velocity less its component along the deflected
+// normal relative to the wall, u_b = u - ((u - v_face - v_s) . m) m (m the deflected unit normal,
+// v_face = grid_flux n / |n|^2 the face's own normal velocity), so the flow is tangent to the
+// deflected moving wall; the flux is that state's F(U_b).n - w U_b through the actual face: the
+// transpiration mass flux rho u_b . n, which makes the undeflected face act as the deflected one
+// to first order in the deflection. With m = n / |n| and v_s = 0 it is exactly the (ALE) slip
+// wall's (0, p n, p w). Only the face's normal velocity is known here, so on a moving mesh the
+// tangential grid velocity's share of (v_face . m) is left out: an error of order deflection x
+// tangential grid speed.
+[[nodiscard]] State transpiration_wall_flux(const State& interior, const Vector3& area_normal,
+                                            double grid_flux, const Vector3& deflected_normal,
+                                            const Vector3& surface_velocity,
+                                            const Gas& gas) noexcept;
+// d transpiration_wall_flux / d interior by central differences (as boundary_flux_jacobian).
+void transpiration_wall_flux_jacobian(const State& interior, const Vector3& area_normal,
+                                      double grid_flux, const Vector3& deflected_normal,
+                                      const Vector3& surface_velocity, const Gas& gas,
+                                      Block& d_interior) noexcept;
+
 // d boundary_flux / d interior. Exact for the walls (d(p n)/dU = n (dp/dU)^T); central finite
 // differences for the other kinds, whose boundary states involve branches (sub/supersonic,
 // in/outflow) that make an analytic linearization long and fragile. Boundary nodes are few, so

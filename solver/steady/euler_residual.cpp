@@ -56,6 +56,12 @@ void EulerResidual::set_source(std::function<State(const Point&)> source) {
   source_ = std::move(source);
 }
 
+bool EulerResidual::transpired(std::size_t marker) const noexcept {
+  return transpiration_ != nullptr && marker < transpiration_->normals.size() &&
+         !transpiration_->normals[marker].empty() &&
+         boundaries_[marker].kind == BoundaryKind::slip_wall;
+}
+
 void EulerResidual::update_geometry() { gradients_op_ = LeastSquaresGradients(mesh_); }
 
 void EulerResidual::set_limiter(std::span<const double> phi) {
@@ -132,6 +138,14 @@ void EulerResidual::residual(std::span<const double> u, std::span<double> r, boo
     const auto& setup = boundaries_[b];
     for (std::size_t k = 0; k < boundary.nodes.size(); ++k) {
       const LocalIndex i = boundary.nodes[k];
+      if (transpired(b)) {
+        add_to(r, i,
+               transpiration_wall_flux(
+                   load_state(u, i), boundary.normals[k], grid_ ? grid_->boundaries[b][k] : 0.0,
+                   transpiration_->normals[b][k], transpiration_->velocities[b][k], gas_),
+               1.0);
+        continue;
+      }
       const State f = grid_ ? boundary_flux_ale(setup.kind, setup.data, load_state(u, i),
                                                 boundary.normals[k], grid_->boundaries[b][k], gas_)
                             : boundary_flux(setup.kind, setup.data, load_state(u, i),
@@ -204,7 +218,11 @@ void EulerResidual::assemble_jacobian(std::span<const double> u, std::span<const
     const auto& setup = boundaries_[b];
     for (std::size_t k = 0; k < boundary.nodes.size(); ++k) {
       const LocalIndex i = boundary.nodes[k];
-      if (grid_) {
+      if (transpired(b)) {
+        transpiration_wall_flux_jacobian(
+            load_state(u, i), boundary.normals[k], grid_ ? grid_->boundaries[b][k] : 0.0,
+            transpiration_->normals[b][k], transpiration_->velocities[b][k], gas_, d_boundary);
+      } else if (grid_) {
         boundary_flux_jacobian_ale(setup.kind, setup.data, load_state(u, i), boundary.normals[k],
                                    grid_->boundaries[b][k], gas_, d_boundary);
       } else {

@@ -26,6 +26,15 @@ struct GridFluxes {
   std::vector<std::vector<double>> boundaries;
 };
 
+// Control surfaces deflected by transpiration (solver/steady/control_surfaces.hpp fills it): per
+// marker, either empty (an ordinary boundary) or one entry per entry of DualBoundary::nodes: the
+// unit wall normal the flow sees and the surface velocity (m/s) of the deflection rate. Only
+// slip_wall markers use it (physics/boundary.hpp, transpiration_wall_flux).
+struct WallTranspiration {
+  std::vector<std::vector<Vector3>> normals;
+  std::vector<std::vector<Vector3>> velocities;
+};
+
 struct DiscretizationOptions {
   FluxScheme flux = FluxScheme::roe;
   double entropy_fix = default_entropy_fix;
@@ -50,6 +59,11 @@ class EulerResidual {
   // A moving mesh: the residual, spectral radii and Jacobian use these grid fluxes (the caller
   // keeps them current; nullptr: a fixed mesh, the steady code path unchanged).
   void set_grid_fluxes(const GridFluxes* grid) noexcept { grid_ = grid; }
+  // Transpiration on wall markers (nullptr: none, the steady code path unchanged); the caller
+  // keeps it alive and current.
+  void set_transpiration(const WallTranspiration* transpiration) noexcept {
+    transpiration_ = transpiration;
+  }
   // The mesh's coordinates changed (a moved mesh): the least-squares gradient coefficients are
   // rebuilt from them.
   void update_geometry();
@@ -72,6 +86,7 @@ class EulerResidual {
   void set_limiter(std::span<const double> phi);
 
  private:
+  [[nodiscard]] bool transpired(std::size_t marker) const noexcept;
   void compute_primitives(std::span<const double> u);
   void compute_gradients_and_limiter(bool update_limiter);
 
@@ -83,6 +98,7 @@ class EulerResidual {
   LeastSquaresGradients gradients_op_;
   std::function<State(const Point&)> source_;
   const GridFluxes* grid_ = nullptr;
+  const WallTranspiration* transpiration_ = nullptr;
   std::vector<double> primitive_;  // 5 per local node: rho, u, v, w, p
   std::vector<double> gradient_;   // 15 per local node
   std::vector<double> phi_;        // 5 per local node

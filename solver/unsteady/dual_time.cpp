@@ -49,6 +49,11 @@ StepRecord DualTimeStepper::step() {
   const double dt = spec_.time_step_s;
   const double t_next = dt * (steps_ + 1);
   if (law_) move_to(t_next);
+  if (surfaces_) {
+    surfaces_->update(mesh_, pose_.rotation,
+                      pose_.pivot + pose_.translation - pose_.rotation * pose_.pivot);
+    solver_.discretization().set_transpiration(&surfaces_->field());
+  }
 
   const bool second = spec_.bdf2 && steps_ > 0;
   if (second) {

@@ -17,6 +17,7 @@
 
 #include "solver/case/case_file.hpp"
 #include "solver/motion/rigid_motion.hpp"
+#include "solver/steady/control_surfaces.hpp"
 #include "solver/steady/steady_solver.hpp"
 
 namespace vft::solver {
@@ -54,6 +55,14 @@ class DualTimeStepper {
   [[nodiscard]] const RigidPose& pose() const noexcept { return pose_; }
   [[nodiscard]] bool moving() const noexcept { return static_cast<bool>(law_); }
 
+  // Control surfaces deflected by transpiration (nullptr: none). Before each step the stepper
+  // recomputes their flow-side normals and surface velocities on the mesh at t^(n+1) from the
+  // deflections and rates set last (ControlSurfaceTranspiration::set_deflection: a coupled run
+  // sets them before each step), and the residual uses them. The caller keeps it alive.
+  void set_control_surfaces(ControlSurfaceTranspiration* surfaces) noexcept {
+    surfaces_ = surfaces;
+  }
+
   // The time levels a restart (or a repeated step of a predictor-corrector coupling,
   // solver/coupling/coupled_time_loop.hpp) needs: owned values of U^n and U^(n-1).
   [[nodiscard]] std::span<const double> level_n() const noexcept { return u_n_; }
@@ -74,6 +83,7 @@ class DualTimeStepper {
   RigidMotionLaw law_;
   std::optional<RigidMeshMotion> motion_;
   RigidPose pose_;
+  ControlSurfaceTranspiration* surfaces_ = nullptr;
   GridFluxes grid_;
   PhysicalTimeTerm term_;
   std::vector<double> u_n_, u_nm1_;  // owned values of U^n and U^(n-1)
