@@ -75,8 +75,8 @@ std::filesystem::path write_case(const std::filesystem::path& dir, const std::st
       << "[boundaries]\nairfoil = \"slip_wall\"\nfarfield = \"farfield\"\n"
       << "[numerics]\nlimiter = \"none\"\ncfl_start = 10.0\ncfl_max = 1e4\n"
       << "first_order_iterations = 10\nlinear_tolerance = 0.01\nlinear_max_iterations = 60\n"
-      << "[convergence]\nmax_iterations = 400\nresidual_drop_orders = 8.0\n"
-      << "[unsteady]\nsteps_per_period = 8\nmax_inner_iterations = 60\ninner_drop_orders = 7.0\n"
+      << "[convergence]\nmax_iterations = 1500\nresidual_drop_orders = 8.0\n"
+      << "[unsteady]\nsteps_per_period = 8\nmax_inner_iterations = 250\ninner_drop_orders = 6.0\n"
       << "[motion]\nkind = \"pitch\"\namplitude_deg = 2.0\nreduced_frequency = 0.2\n"
       << "min_cycles = 1\nmax_cycles = 1\n"
       << "[output]\ndirectory = \"" << (dir / (name + "-out")).string() << "\"\n";
@@ -84,12 +84,15 @@ std::filesystem::path write_case(const std::filesystem::path& dir, const std::st
 }
 
 // The SU2 regression mesh (5,233 nodes) took over 400 s at 2 ranks on the shared machine; this
-// grid (288 nodes) keeps the same steady start (8 orders) and inner tolerance (7 orders) and runs
-// in 5 s (np1) and 9 s (np2). Disabled: at np2 the histories differ by up to 5e-6 in CL and 1.4e-6
-// in Cm (of a CL range of 0.3), above the 1e-6 bound; not yet known whether the inner iterations
-// stop at their 60-iteration limit short of 7 orders (then the block-Jacobi iteration path shows)
-// or the moving-mesh run depends on the partition.
-TEST(ForcedOscillationRanks, DISABLED_MovingMeshHistoriesAgree) {
+// grid (288 nodes) runs in 10 s (np1) and 25 s (np2, loaded machine). The test was disabled for CL
+// differences of 2.5e-6 to 5e-6 at np2: its inner iterations, then limited to 60, stopped after
+// only 2.6 to 3.1 of the 7 orders asked for (the defect-correction rate of the first-order
+// Jacobian, docs/solver.md), and at that level the block-Jacobi ILU(0) iteration paths of the
+// two partitions differ. With 250 inner iterations (6.2 to 7.0 orders reached, measured
+// 2026-12-21) and a steady start of up to 1,500 iterations the histories agree to 1e-6: the
+// moving-mesh code (grid fluxes, moved normals and moments, ALE boundary fluxes, loads about the
+// moving reference) does not depend on the partition.
+TEST(ForcedOscillationRanks, MovingMeshHistoriesAgree) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
@@ -106,10 +109,19 @@ TEST(ForcedOscillationRanks, DISABLED_MovingMeshHistoriesAgree) {
   ASSERT_EQ(alone.history.size(), 8u);
   double cl_range = 0;
   for (std::size_t k = 0; k < 8; ++k) {
-    // Each step's inner iterations converge 7 orders (or 60 iterations), so the partition's
-    // effect (block-Jacobi ILU(0) changes the iteration path, not the converged state) is left at
-    // the inner tolerance: about 1e-7 of the per-step change of CL, far below 1e-6.
-    EXPECT_NEAR(distributed.history[k].CL, alone.history[k].CL, 1e-6) << "step " << k + 1;
+    // Each step's inner iterations converge 6 orders, so the partition's effect (block-Jacobi
+    // ILU(0) changes the iteration path, not the converged state) is left at the inner tolerance:
+    // about 1e-6 of the per-step change of CL (0.04), far below 1e-6.
+    EXPECT_TRUE(distributed.history[k].inner_converged)
+        << "step " << k + 1 << ": " << distributed.history[k].inner_iterations << " iterations, "
+        << distributed.history[k].inner_drop_orders << " orders";
+    EXPECT_TRUE(alone.history[k].inner_converged) << "step " << k + 1;
+    EXPECT_NEAR(distributed.history[k].CL, alone.history[k].CL, 1e-6)
+        << "step " << k + 1 << ": inner " << distributed.history[k].inner_iterations << " ("
+        << distributed.history[k].inner_drop_orders << " orders) distributed, "
+        << alone.history[k].inner_iterations << " (" << alone.history[k].inner_drop_orders
+        << ") alone; steady start " << distributed.steady_iterations << ", "
+        << alone.steady_iterations;
     EXPECT_NEAR(distributed.history[k].Cm, alone.history[k].Cm, 1e-6) << "step " << k + 1;
     cl_range = std::max(cl_range, std::abs(distributed.history[k].CL - distributed.history[0].CL));
   }
