@@ -69,8 +69,10 @@ void run_coupled_case(const SolveOptions& o, const solver::SolverCase& c, int ra
       "coupled run: {} steps ({} this run), {} inner iterations, wall {:.1f} s on {} rank(s); "
       "control deflections {}\nhistories: {}\n",
       r.steps, r.steps_this_run, r.inner_iterations, r.wall_s, r.ranks,
-      spec.control_increments ? "applied as the fast model's increments (no transpiration yet)"
-                              : "recorded only (not applied to the flow)",
+      !spec.controller_library.empty()
+          ? "of the library controller not applied to the flow (no transpiration yet)"
+      : spec.control_increments ? "applied as the fast model's increments (no transpiration yet)"
+                                : "recorded only (not applied to the flow)",
       r.outputs.empty() ? std::string("-") : r.outputs.front().string());
 }
 
