@@ -13,84 +13,95 @@
 #include "solver/case/case_file.hpp"
 #include "solver/steady/run_case.hpp"
 #include "sweeps/forced_oscillation.hpp"
+#include "tests/solver/naca_ogrid.hpp"
+#include "tests/sweeps/possio_lift.hpp"
 
 namespace vft::sweeps {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-solver::SolverCase pitching_case(const std::string& name) {
+// The example case (M 0.2, 0.5 deg about the quarter chord, k 0.1, BDF2 with 24 steps per
+// period) on an O-grid written by the test: `n` points around, `layers` layers to 30 chords.
+solver::SolverCase pitching_case(const std::string& name, int n, int layers) {
   auto c = solver::read_case_file(std::filesystem::path(VFT_SOURCE_DIR) /
                                   "examples/solver/naca0012_pitching_m020.toml");
-  c.output.directory = std::filesystem::path(VFT_BINARY_DIR) / "test-output" / name;
+  const auto dir = std::filesystem::path(VFT_BINARY_DIR) / "test-output" / name;
+  std::filesystem::create_directories(dir);
+  vft::testing::NacaOgrid grid;
+  grid.n = n;
+  grid.layers = layers;
+  grid.radius = 30.0;
+  grid.first_layer = 0.01;
+  vft::testing::write_naca_ogrid(dir / "naca0012.su2", grid);
+  c.mesh_file = dir / "naca0012.su2";
+  c.output.directory = dir;
   c.output.hdf5_fields = false;
   c.output.surface_vtu = false;
   return c;
 }
 
-// Theodorsen's lift transfer function for pitch about x = (1 + a) b from the leading edge
-// (b the half chord), per radian: CL / alpha = pi (i k + a k^2) + 2 pi C(k) (1 + i k (1/2 - a)),
-// with C(k) = H1(k) / (H1(k) + i H0(k)), H_n = J_n - i Y_n (Hankel functions of the second kind).
-std::complex<double> theodorsen_lift(double k, double a) {
-  using std::cyl_bessel_j, std::cyl_neumann;
-  const std::complex<double> i(0.0, 1.0);
-  const std::complex<double> h0(cyl_bessel_j(0.0, k), -cyl_neumann(0.0, k));
-  const std::complex<double> h1(cyl_bessel_j(1.0, k), -cyl_neumann(1.0, k));
-  const std::complex<double> c = h1 / (h1 + i * h0);
-  return std::numbers::pi * (i * k + a * k * k) +
-         2.0 * std::numbers::pi * c * (1.0 + i * k * (0.5 - a));
-}
-
-// Disabled: measured (RelWithDebInfo, 1 rank, loaded machine, 198 s; 24 steps per period, 2.5
-// inner orders, 3 cycles, periodic at a loop change of 2.3e-3): |CL|/alpha 5.551 against
-// Theodorsen/beta 5.435 (+2.1 %, within the 5 % bound) but phase -6.57 deg against -2.64 deg
-// (3.9 deg, outside the 3 deg bound). Ruled out since (docs/validation.md): the far field (an
-// O-grid with it at 100 chords gives -6.59 deg), the inner convergence (50 iterations, 3.6 to 4
-// orders, per step: -6.18 deg, 0.4 deg of the error, at 1,166 s) and the phase reference (the fit
-// against alpha = A sin(omega t), C(k) at k = omega c / (2V), quarter-chord pivot, added mass
-// included); BDF2 at 24 steps is worth about 0.1 deg. Open: whether Theodorsen / beta is the
-// right reference for a 12 % thick airfoil at M 0.2. Enabled when it passes within the CI time.
-TEST(PitchingNaca0012, DISABLED_TheodorsenLiftAmplitudeAndPhase) {
-  const auto c = pitching_case("pitching-theodorsen");
+// The inner iterations decide the phase. Each step's pseudo-time iteration (first-order Jacobian,
+// defect correction of the second-order residual) converges the lift (circulation) mode slowly,
+// and it starts from U^n, so a step ended early leaves the lift lagging behind the motion: the
+// lag grows with the mesh (the rate falls with the node count) and falls with the iterations.
+// Measured (RelWithDebInfo, 1 rank, loaded machine; cycle 3 unless said; Possio -3.23 deg):
+//   SU2 regression mesh (5,233 nodes), 13-15 iterations (2.5 orders): -6.57 deg; 50: -6.18;
+//   O-grid 128 x 48, 15 iterations: -6.17 deg;  64 x 24: 15 iterations -4.09, 80: -2.96 (|CL|
+//   5.09: the coarse mesh's dissipation);  96 x 32, 60 iterations: -4.03 deg, |CL|/alpha 5.456.
+// Every step of those runs used all its iterations: the relative drop asked for (2.5 orders of
+// the step's first residual) is reached while the lift is still moving, so it is not the measure.
+// The test takes the 96 x 32 grid (3,168 nodes) with 60 iterations per step: 81 s.
+TEST(PitchingNaca0012, TheodorsenLiftAmplitudeAndPhase) {
+  auto c = pitching_case("pitching-theodorsen", 96, 32);
+  c.unsteady->max_inner_iterations = 60;
+  c.unsteady->inner_drop_orders = 6.0;
   const auto r = run_forced_oscillation(c, MPI_COMM_WORLD, &std::cout);
   const auto& cl = r.harmonics.at("CL");
   const double amplitude = std::hypot(cl.in_phase, cl.out_of_phase) / r.amplitude_rad;
   const double phase = std::atan2(cl.out_of_phase, cl.in_phase) / kDeg;
-  // Prandtl-Glauert: the compressible lift of the same motion is 1/beta times the incompressible.
+  // The reference: Theodorsen with the Prandtl-Glauert factor (the compressible lift of
+  // the same motion taken as 1/beta times the incompressible); and the linear compressible answer
+  // itself, Possio's (tests/sweeps/possio_lift.hpp), which at M 0.2, k 0.1 lags Theodorsen/beta by
+  // a further 0.6 deg (the wake's influence reaches the airfoil acoustically, not at once).
   const double beta = std::sqrt(1.0 - c.flow.mach * c.flow.mach);
-  const auto theory = theodorsen_lift(r.reduced_frequency, -0.5) / beta;
-  const double theory_amplitude = std::abs(theory);
-  const double theory_phase = std::arg(theory) / kDeg;
+  const auto theory = testing::theodorsen_lift(r.reduced_frequency, -0.5) / beta;
+  const auto possio = testing::possio_lift(r.reduced_frequency, c.flow.mach, -0.5);
   std::cout << "NACA 0012 M 0.2 k " << r.reduced_frequency << ": |CL|/alpha " << amplitude
-            << " (Theodorsen/beta " << theory_amplitude << "), phase " << phase << " deg ("
-            << theory_phase << "); " << r.cycles << " cycles, periodic " << r.periodic << ", "
-            << r.inner_iterations << " inner iterations, " << r.wall_s << " s\n";
+            << " (Theodorsen/beta " << std::abs(theory) << ", Possio " << std::abs(possio)
+            << "), phase " << phase << " deg (" << std::arg(theory) / kDeg << ", "
+            << std::arg(possio) / kDeg << "); " << r.cycles << " cycles, periodic " << r.periodic
+            << ", " << r.inner_iterations << " inner iterations, " << r.wall_s << " s\n";
   for (const auto& [name, value] : r.derivatives) std::cout << "  " << name << " " << value << "\n";
   EXPECT_TRUE(r.periodic);
-  // The bounds: amplitude within 5 %, phase within 3 deg of the theory. Thin-airfoil
-  // theory omits the 12 % thickness, which raises the inviscid lift slope by a few per cent, and
-  // the coarse mesh's numerical dissipation lowers it; the bounds hold both.
-  EXPECT_NEAR(amplitude / theory_amplitude, 1.0, 0.05);
-  EXPECT_NEAR(phase, theory_phase, 3.0);
+  // The bounds: amplitude within 5 %, phase within 3 deg. Thin-airfoil theory omits the
+  // 12 % thickness, which raises the inviscid lift slope by several per cent, and the mesh's
+  // numerical dissipation lowers it (64 x 24: -6 %); the remaining lag of the inner iterations
+  // (above) and the 0.6 deg of compressibility that Theodorsen/beta leaves out are inside 3 deg.
+  EXPECT_NEAR(amplitude / std::abs(theory), 1.0, 0.05);
+  EXPECT_NEAR(phase, std::arg(theory) / kDeg, 3.0);
+  EXPECT_NEAR(amplitude / std::abs(possio), 1.0, 0.05);
+  EXPECT_NEAR(phase, std::arg(possio) / kDeg, 3.0);
 }
 
-// Disabled: not yet run (written, compiled; the Theodorsen case took 198 s on the loaded machine,
-// this one would take longer).
+// Disabled: not yet run to completion (the Theodorsen case is 81 s on the loaded machine; at
+// k = 0.005 each step is nearly a steady solve, whose lift mode converges slowly, see above).
 TEST(PitchingNaca0012, DISABLED_QuasiSteadyLimitMatchesStaticSlope) {
-  auto c = pitching_case("pitching-quasi-steady");
+  auto c = pitching_case("pitching-quasi-steady", 64, 24);
   c.motion->reduced_frequency = 0.005;
   c.motion->amplitude_deg = 1.0;
   c.unsteady->steps_per_period = 24;
-  c.unsteady->max_inner_iterations = 60;
-  c.unsteady->inner_drop_orders = 4.0;
+  c.unsteady->max_inner_iterations = 80;
+  c.unsteady->inner_drop_orders = 6.0;
   const auto r = run_forced_oscillation(c, MPI_COMM_WORLD, &std::cout);
 
   // The static sweep: the steady Cm at alpha = +-1 deg about the same mean (0), central slope.
   double cm[2] = {0, 0};
   for (int s = 0; s < 2; ++s) {
-    auto steady = pitching_case(s == 0 ? "static-minus" : "static-plus");
+    auto steady = pitching_case(s == 0 ? "static-minus" : "static-plus", 64, 24);
     steady.motion.reset();
     steady.unsteady.reset();
+    steady.convergence.max_iterations = 1500;
     steady.flow.alpha_deg = s == 0 ? -1.0 : 1.0;
     cm[s] = solver::run_solver_case(steady, MPI_COMM_WORLD, nullptr).loads.total.body.Cm;
   }
