@@ -3,8 +3,7 @@
 // the 2x0 mean lines (210 .. 250), NACA 64A-series (64Actt, naca6a.hpp), or a coordinate file. A
 // section is given by its upper and lower surfaces, both from the leading edge (0, 0) to a common
 // sharp trailing edge, in chord units (x aft, z up). The 4- and 5-digit thickness uses the
-// closed-trailing-edge coefficient
-// (-0.1036).
+// closed-trailing-edge coefficient (-0.1036).
 #include <array>
 #include <vector>
 
