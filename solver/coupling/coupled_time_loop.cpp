@@ -115,6 +115,7 @@ CoupledTimeLoop::CoupledTimeLoop(PreparedCase& prepared, SteadySolver& solver,
   stepper_ =
       std::make_unique<DualTimeStepper>(solver_, p_.dual, spec_.time, p_.solver_case.numerics,
                                         [this](double /*t*/) { return next_pose_; });
+  if (spec_.surfaces) stepper_->set_control_surfaces(spec_.surfaces);
   now_ = observe(0, 0.0);
 }
 
@@ -177,6 +178,15 @@ void CoupledTimeLoop::apply_engine(const EngineBoundaryValues& engine) {
 
 void CoupledTimeLoop::run_cfd_step(const ControllerOutput& out, StepRecord& rec) {
   next_pose_ = out.pose;
+  if (spec_.surfaces) {
+    for (const auto& surface : spec_.surfaces->surfaces()) {
+      const auto d = out.deflections_rad.find(surface.name);
+      if (d == out.deflections_rad.end()) continue;
+      const auto rate = out.deflection_rates_rad_s.find(surface.name);
+      spec_.surfaces->set_deflection(surface.name, d->second,
+                                     rate == out.deflection_rates_rad_s.end() ? 0.0 : rate->second);
+    }
+  }
   rec = stepper_->step();
 }
 

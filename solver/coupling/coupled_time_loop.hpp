@@ -9,7 +9,8 @@
 //   3. the mesh is moved to the pose and the dual-time step is solved;
 //   4. predictor-corrector (corrector_passes > 0): the controller corrects the step knowing the
 //      loads at t^(n+1), and the CFD step is solved again from t^n with the corrected pose.
-// Control deflections are recorded, not applied to the flow (no transpiration yet).
+// Control deflections reach the flow by transpiration for the surfaces of
+// CoupledLoopSpec::surfaces; the others are recorded only.
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "solver/coupling/external_controller.hpp"
+#include "solver/steady/control_surfaces.hpp"
 #include "solver/steady/run_case.hpp"
 #include "solver/unsteady/dual_time.hpp"
 
@@ -28,6 +30,10 @@ struct CoupledLoopSpec {
   std::string inlet_marker;   // a subsonic_outflow marker (empty: no inlet)
   std::string nozzle_marker;  // a subsonic_inflow marker (empty: no nozzle)
   double inlet_pressure_relaxation = 0.5;
+  // Control surfaces deflected by transpiration (solver/steady/control_surfaces.hpp; borrowed,
+  // nullptr: none). Each step the controller's deflections and rates of the surfaces named here
+  // are set before the CFD step; deflections of other names are recorded only.
+  ControlSurfaceTranspiration* surfaces = nullptr;
 };
 
 struct CoupledStepRecord {

@@ -11,9 +11,8 @@
 // (an inertial frame in which the free stream is the case's). Loads are about the moving moment
 // reference point, i.e. the case's moment reference point carried by the pose.
 //
-// Control-surface deflections are recorded by the loop but NOT applied to the flow: transpiration
-// of control surfaces (issue 10) has not landed in the solver; docs/coupled.md says how a
-// controller accounts for them meanwhile.
+// Control-surface deflections reach the flow by transpiration for the surfaces the loop is given
+// (CoupledLoopSpec::surfaces); others are recorded only (docs/coupled.md "Control surfaces").
 #include <map>
 #include <optional>
 #include <span>

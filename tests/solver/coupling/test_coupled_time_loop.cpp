@@ -171,6 +171,46 @@ TEST(CoupledTimeLoop, RestartFromTheCheckpointContinuesTheSameTrajectory) {
   EXPECT_DOUBLE_EQ(a.current().total.force.y(), c.current().total.force.y());
 }
 
+// A controller's deflections reach the flow by transpiration (issue 10's
+// ControlSurfaceTranspiration) for the surfaces the loop is given: the whole airfoil as one
+// surface hinged at the quarter chord, deflected 1 deg nose up and held, acts as 1 deg more
+// incidence. After 30 steps (20 semi-chords travelled, the Wagner transient at about 95 %) the
+// lift has grown by about CL(1 deg) of the symmetric section, i.e. CL_alpha x 1 deg. Bound: 0.5-1.5
+// of that, a check that the deflection is applied with the right sign and size; transpiration
+// of a 12 % thick section is first order in the deflection and misses the leading edge
+// (solver/physics/boundary.hpp), so no closer figure is claimed. Measured value printed.
+TEST(CoupledTimeLoop, DeflectionsReachTheFlowByTranspiration) {
+  class DeflectingController final : public ExternalController {
+   public:
+    [[nodiscard]] std::string name() const override { return "deflect"; }
+    [[nodiscard]] RigidPose initial_pose() override { return {}; }
+    ControllerOutput advance(const ControllerInput& /*at_n*/) override {
+      ControllerOutput out;
+      out.deflections_rad["whole_airfoil"] = std::numbers::pi / 180.0;
+      out.deflection_rates_rad_s["whole_airfoil"] = 0.0;
+      out.deflections_rad["not_a_surface"] = 0.5;  // recorded only
+      return out;
+    }
+  };
+  SteadyStart start(testing::write_coupling_case(coupling_dir("deflect"), "deflect"));
+  const double cl_static = start.coefficients().total.wind.CL;
+  // Mesh axes x aft, y up: a rotation about -z takes the trailing edge down (nose up).
+  ControlSurface surface{"whole_airfoil", {"airfoil"}, {{0.25, 0.0, 0.0}, {0.0, 0.0, -1.0}}};
+  ControlSurfaceTranspiration surfaces(start.prepared->dual, {surface});
+  DeflectingController controller;
+  auto spec = coupled_spec(2e-3, 20);
+  spec.surfaces = &surfaces;
+  CoupledTimeLoop loop(*start.prepared, *start.solver, controller, spec);
+  for (int k = 0; k < 30; ++k) (void)loop.step();
+  EXPECT_DOUBLE_EQ(surfaces.deflection_rad("whole_airfoil"), std::numbers::pi / 180.0);
+  const double dcl = start.coefficients().total.wind.CL - cl_static;
+  std::printf(
+      "transpiration of the whole airfoil by 1 deg: dCL %.5f, CL(1 deg) %.5f (ratio %.3f)\n", dcl,
+      cl_static, dcl / cl_static);
+  EXPECT_GT(dcl, 0.5 * cl_static);
+  EXPECT_LT(dcl, 1.5 * cl_static);
+}
+
 TEST(CoupledTimeLoop, ControllerErrorsNameTheLibraryAndTheReason) {
   try {
     SharedLibraryController missing("/nonexistent/libcontroller.so", "");
