@@ -24,5 +24,6 @@ void register_campaign_commands(CLI::App& app);  // cli/campaign_command.cpp
 void register_surrogate_commands(CLI::App& app);  // cli/surrogate_command.cpp
 void register_screen_command(CLI::App& app);      // cli/screen_command.cpp
 void register_compare_command(CLI::App& app);     // cli/compare_command.cpp
+void register_report_command(CLI::App& app);      // cli/report_command.cpp
 
 }  // namespace vft::cli

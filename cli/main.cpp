@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   vft::cli::register_surrogate_commands(app);
   vft::cli::register_screen_command(app);
   vft::cli::register_compare_command(app);
+  vft::cli::register_report_command(app);
 
   try {
     app.parse(argc, argv);
