@@ -84,8 +84,13 @@ TEST(PitchingNaca0012, TheodorsenLiftAmplitudeAndPhase) {
   EXPECT_NEAR(phase, std::arg(possio) / kDeg, 3.0);
 }
 
-// Disabled: not yet run to completion (the Theodorsen case is 81 s on the loaded machine; at
-// k = 0.005 each step is nearly a steady solve, whose lift mode converges slowly, see above).
+// Disabled: fails. Measured 2026-12-21 (64 x 24 O-grid, 80 inner iterations per step, 3 cycles,
+// periodic: loop change 4.6e-5; 68 s): Cm_alpha 0.0915 /rad against the static sweep's 0.0608
+// (bound 0.0024), CL_alpha 6.03. At k = 0.005 a step is 26 c/V long, the physical-time term is
+// weak and each step is nearly a steady solve, whose lift mode this solver converges slowly (the
+// steady start: 3.7 orders in 400 iterations), so 80 iterations leave the loads far from the
+// step's solution. It needs the better inner solver of docs/solver.md's open points (or several
+// hundred iterations per step, beyond the CI budget).
 TEST(PitchingNaca0012, DISABLED_QuasiSteadyLimitMatchesStaticSlope) {
   auto c = pitching_case("pitching-quasi-steady", 64, 24);
   c.motion->reduced_frequency = 0.005;
