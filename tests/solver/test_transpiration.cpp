@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <vector>
 
 #include "naca_ogrid.hpp"
 #include "solver/case/case_file.hpp"
@@ -19,6 +20,7 @@
 #include "solver/steady/control_surfaces.hpp"
 #include "solver/steady/run_case.hpp"
 #include "solver/steady/steady_solver.hpp"
+#include "solver/unsteady/dual_time.hpp"
 
 namespace vft::solver {
 namespace {
@@ -173,6 +175,82 @@ TEST(Transpiration, TrailingEdgeFlapMatchesTheRemeshedFlap) {
   // bound, 5 %, leaves room for the 1 % that the unconverged slow lift mode can move each result.
   EXPECT_NEAR(dcl_t / dcl_g, 1.0, 0.05);
   EXPECT_NEAR(dcm_t / dcm_g, 1.0, 0.05);
+}
+
+// CL per step of the 1.5 % airfoil pitching 1 deg about the quarter chord at k = 0.2 for one
+// period of 16 BDF steps from the steady state: the mesh rotated rigidly (ALE) or the airfoil
+// transpired with the same deflection and rate through DualTimeStepper::set_control_surfaces.
+std::vector<double> pitching_lift(bool transpired) {
+  const auto dir = std::filesystem::path(VFT_BINARY_DIR) / "test-output" / "transpiration";
+  std::filesystem::create_directories(dir);
+  const std::string name = transpired ? "pitch-transpired" : "pitch-ale";
+  auto grid = thin_grid(0.015);
+  grid.n = 64;
+  grid.layers = 16;
+  grid.radius = 10.0;
+  vft::testing::write_naca_ogrid(dir / (name + ".su2"), grid);
+  {
+    std::ofstream out(dir / (name + ".toml"));
+    out << "[mesh]\nfile = \"" << (dir / (name + ".su2")).string() << "\"\naxes = \"x_aft_y_up\"\n"
+        << "[flow]\nmach = 0.5\nalpha_deg = 0.0\n"
+        << "[reference]\nmoment_reference_m = [0.25, 0.0, 0.0]\n"
+        << "[boundaries]\nairfoil = \"slip_wall\"\nfarfield = \"farfield\"\n"
+        << "[numerics]\nlimiter = \"none\"\ncfl_start = 10.0\ncfl_max = 1e4\n"
+        << "first_order_iterations = 10\nlinear_tolerance = 0.01\nlinear_max_iterations = 60\n"
+        << "[convergence]\nmax_iterations = 100\nresidual_drop_orders = 9.0\n"
+        << "[output]\ndirectory = \"" << (dir / name).string() << "\"\n";
+  }
+  const auto c = read_case_file(dir / (name + ".toml"));
+  const auto prepared = prepare_case(c, MPI_COMM_SELF, nullptr);
+  PreparedCase& p = *prepared;
+  SteadySolver solver(p.dual, p.gas, p.setups, c.numerics, c.convergence, p.parallel);
+  solver.initialize_uniform(p.freestream);
+  (void)solver.run();  // symmetric at alpha 0: the free stream is nearly the answer
+  const auto& v = p.freestream.velocity;
+  const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const double omega = 2.0 * 0.2 * speed, amplitude = 1.0 * kTranspirationDeg;
+  const Eigen::Vector3d axis(0.0, 0.0, -1.0), pivot(0.25, 0.0, 0.0);
+  DualTimeSpec spec;
+  spec.time_step_s = 2.0 * std::numbers::pi / omega / 16.0;
+  spec.max_inner_iterations = 40;
+  spec.inner_drop_orders = 4.0;
+  DualTimeStepper stepper(
+      solver, p.dual, spec, c.numerics,
+      transpired ? RigidMotionLaw{} : harmonic_rotation(axis, pivot, amplitude, omega));
+  ControlSurfaceTranspiration surfaces(
+      p.dual, {ControlSurface{"airfoil", {"airfoil"}, {{0.25, 0, 0}, kTranspirationAxis}}});
+  if (transpired) stepper.set_control_surfaces(&surfaces);
+  std::vector<double> cl;
+  for (int k = 0; k < 16; ++k) {
+    const double t = spec.time_step_s * (k + 1);
+    surfaces.set_deflection("airfoil", amplitude * std::sin(omega * t),
+                            amplitude * omega * std::cos(omega * t));
+    (void)stepper.step();
+    p.parallel.exchange_halo(solver.state(), 5);
+    const auto loads =
+        summarize_loads(p.solver_case, p.markers, p.is_wall,
+                        p.loads(solver.state(), stepper.pose().apply(pivot)), p.freestream);
+    cl.push_back(loads.total.wind.CL);
+  }
+  return cl;
+}
+
+TEST(Transpiration, PitchingAirfoilMatchesTheMovingMesh) {
+  // The surface velocity of the deflection rate is what makes the transpired wall act as a
+  // moving one: without it the out-of-phase (rate) part of the lift would be missing.
+  const auto ale = pitching_lift(false);
+  const auto transpired = pitching_lift(true);
+  double range = 0, worst = 0;
+  for (std::size_t k = 0; k < ale.size(); ++k) {
+    range = std::max(range, std::abs(ale[k]));
+    worst = std::max(worst, std::abs(transpired[k] - ale[k]));
+    std::cout << "step " << k + 1 << ": CL " << transpired[k] << " (moving mesh " << ale[k]
+              << ")\n";
+  }
+  EXPECT_GT(range, 0.05);
+  // As the steady whole-airfoil case (+2.4 % at this thickness), plus the inner iterations'
+  // limit (40) on both: 5 % of the largest |CL|.
+  EXPECT_LT(worst, 0.05 * range);
 }
 
 }  // namespace
