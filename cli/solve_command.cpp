@@ -70,8 +70,8 @@ void run_coupled_case(const SolveOptions& o, const solver::SolverCase& c, int ra
       "control deflections {}\nhistories: {}\n",
       r.steps, r.steps_this_run, r.inner_iterations, r.wall_s, r.ranks,
       !spec.controller_library.empty()
-          ? "of the library controller not applied to the flow (no transpiration yet)"
-      : spec.control_increments ? "applied as the fast model's increments (no transpiration yet)"
+          ? "of the library controller not applied to the flow (no surfaces mapped)"
+      : spec.control_increments ? "applied as the fast model's increments (not in the CFD flow)"
                                 : "recorded only (not applied to the flow)",
       r.outputs.empty() ? std::string("-") : r.outputs.front().string());
 }

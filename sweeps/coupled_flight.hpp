@@ -20,7 +20,8 @@
 // scale-free, so a mesh of another scale still gives a consistent set, but the rates' time
 // scale (q c / 2V) is the aircraft's only when the mesh is the aircraft at full scale.
 //
-// Control surfaces. Transpiration of control surfaces has not landed in the solver, so the
+// Control surfaces. The flightsim run does not yet map its generalized deflections to the mesh's
+// transpiration surfaces (the time loop can apply them: CoupledLoopSpec::surfaces), so here the
 // deflections are NOT in the CFD flow. With control_increments (the default) the fast aero
 // model's increment C(x, delta) - C(x, delta_mesh) is added to the CFD coefficients, so the
 // FLCS can fly the aircraft; without it the surfaces are recorded but act on nothing. Either way
