@@ -15,15 +15,15 @@ struct Sha256::Context {
 };
 
 namespace {
-[[noreturn]] void fail(const char* call) {
+[[noreturn]] void fail_evp(const char* call) {
   throw std::runtime_error(std::string("SHA-256: OpenSSL ") + call + " failed");
 }
 }  // namespace
 
 Sha256::Sha256() : ctx_(std::make_unique<Context>()) {
   ctx_->md = EVP_MD_CTX_new();
-  if (ctx_->md == nullptr) fail("EVP_MD_CTX_new");
-  if (EVP_DigestInit_ex(ctx_->md, EVP_sha256(), nullptr) != 1) fail("EVP_DigestInit_ex");
+  if (ctx_->md == nullptr) fail_evp("EVP_MD_CTX_new");
+  if (EVP_DigestInit_ex(ctx_->md, EVP_sha256(), nullptr) != 1) fail_evp("EVP_DigestInit_ex");
 }
 
 Sha256::~Sha256() = default;
@@ -31,14 +31,14 @@ Sha256::Sha256(Sha256&&) noexcept = default;
 Sha256& Sha256::operator=(Sha256&&) noexcept = default;
 
 void Sha256::update(std::string_view bytes) {
-  if (EVP_DigestUpdate(ctx_->md, bytes.data(), bytes.size()) != 1) fail("EVP_DigestUpdate");
+  if (EVP_DigestUpdate(ctx_->md, bytes.data(), bytes.size()) != 1) fail_evp("EVP_DigestUpdate");
 }
 
 std::array<std::uint8_t, 32> Sha256::finish() {
   std::array<std::uint8_t, 32> out{};
   unsigned int n = 0;
   if (EVP_DigestFinal_ex(ctx_->md, out.data(), &n) != 1 || n != out.size()) {
-    fail("EVP_DigestFinal_ex");
+    fail_evp("EVP_DigestFinal_ex");
   }
   return out;
 }
@@ -48,7 +48,7 @@ std::string sha256_hex(std::string_view bytes) {
   unsigned int n = 0;
   if (EVP_Digest(bytes.data(), bytes.size(), digest.data(), &n, EVP_sha256(), nullptr) != 1 ||
       n != digest.size()) {
-    fail("EVP_Digest");
+    fail_evp("EVP_Digest");
   }
   static constexpr char kHex[] = "0123456789abcdef";
   std::string s;

@@ -37,7 +37,7 @@ const json& need(const json& j, const std::string& key, const std::string& file,
   return *it;
 }
 
-double number(const json& j, const std::string& file, const std::string& key) {
+double json_number(const json& j, const std::string& file, const std::string& key) {
   if (!j.is_number()) fail(file, key, "expected a number");
   return j.get<double>();
 }
@@ -52,7 +52,7 @@ std::vector<double> numbers(const json& j, const std::string& file, const std::s
   std::vector<double> v;
   v.reserve(j.size());
   for (std::size_t i = 0; i < j.size(); ++i) {
-    v.push_back(number(j[i], file, fmt::format("{}[{}]", key, i)));
+    v.push_back(json_number(j[i], file, fmt::format("{}[{}]", key, i)));
   }
   return v;
 }
@@ -76,7 +76,7 @@ ModelFamily header_family(const json& j, const std::string& file) {
   if (text(need(j, "format", file, ""), file, "format") != "vft-surrogate-model") {
     fail(file, "format", "expected \"vft-surrogate-model\"");
   }
-  const double version = number(need(j, "version", file, ""), file, "version");
+  const double version = json_number(need(j, "version", file, ""), file, "version");
   if (version != kModelFileVersion && version != kModelFileVersionGp &&
       version != kModelFileVersionIncrements) {
     fail(file, "version",
@@ -111,15 +111,15 @@ Header read_header(const json& j, const std::string& file) {
   src.description = text(need(js, "description", file, "source"), file, "source.description");
   src.sha256 = text(need(js, "sha256", file, "source"), file, "source.sha256");
   src.static_points = static_cast<std::size_t>(
-      number(need(js, "static_points", file, "source"), file, "source.static_points"));
+      json_number(need(js, "static_points", file, "source"), file, "source.static_points"));
   src.derivative_points = static_cast<std::size_t>(
-      number(need(js, "derivative_points", file, "source"), file, "source.derivative_points"));
+      json_number(need(js, "derivative_points", file, "source"), file, "source.derivative_points"));
   const json& jr = need(j, "reference", file, "");
   only_keys(jr, file, "reference", {"area_m2", "span_m", "chord_m", "moment_reference_m"});
   ReferenceGeometry& ref = h.reference;
-  ref.area_m2 = number(need(jr, "area_m2", file, "reference"), file, "reference.area_m2");
-  ref.span_m = number(need(jr, "span_m", file, "reference"), file, "reference.span_m");
-  ref.chord_m = number(need(jr, "chord_m", file, "reference"), file, "reference.chord_m");
+  ref.area_m2 = json_number(need(jr, "area_m2", file, "reference"), file, "reference.area_m2");
+  ref.span_m = json_number(need(jr, "span_m", file, "reference"), file, "reference.span_m");
+  ref.chord_m = json_number(need(jr, "chord_m", file, "reference"), file, "reference.chord_m");
   const auto mrp = numbers(need(jr, "moment_reference_m", file, "reference"), file,
                            "reference.moment_reference_m");
   if (mrp.size() != 3) fail(file, "reference.moment_reference_m", "expected 3 numbers");
@@ -314,9 +314,9 @@ ModelSource source_from_json(const json& js, const std::string& file, const std:
   src.description = text(need(js, "description", file, where), file, where + ".description");
   src.sha256 = text(need(js, "sha256", file, where), file, where + ".sha256");
   src.static_points = static_cast<std::size_t>(
-      number(need(js, "static_points", file, where), file, where + ".static_points"));
+      json_number(need(js, "static_points", file, where), file, where + ".static_points"));
   src.derivative_points = static_cast<std::size_t>(
-      number(need(js, "derivative_points", file, where), file, where + ".derivative_points"));
+      json_number(need(js, "derivative_points", file, where), file, where + ".derivative_points"));
   return src;
 }
 
@@ -334,7 +334,7 @@ SurrogateAeroModel model_from_json(const json& j, const std::string& file) {
   model.out_of_box = h.out_of_box;
   SurrogateAeroModel out(std::move(model), h.reference, h.name, h.source);
   if (const auto it = j.find("store_increments"); it != j.end()) {
-    if (number(j.at("version"), file, "version") < kModelFileVersionIncrements) {
+    if (json_number(j.at("version"), file, "version") < kModelFileVersionIncrements) {
       fail(file, "store_increments",
            fmt::format("unknown key before version {}", kModelFileVersionIncrements));
     }
@@ -485,10 +485,10 @@ GaussianProcessAeroModel gp_model_from_json(const json& j, const std::string& fi
       for (double x : numbers(need(jt[k], "inputs", file, tk), file, tk + ".inputs")) {
         t.inputs.push_back(static_cast<int>(x));
       }
-      t.multiplier =
-          static_cast<int>(number(need(jt[k], "multiplier", file, tk), file, tk + ".multiplier"));
-      t.beta_input =
-          static_cast<int>(number(need(jt[k], "beta_input", file, tk), file, tk + ".beta_input"));
+      t.multiplier = static_cast<int>(
+          json_number(need(jt[k], "multiplier", file, tk), file, tk + ".multiplier"));
+      t.beta_input = static_cast<int>(
+          json_number(need(jt[k], "beta_input", file, tk), file, tk + ".beta_input"));
       const std::string sym =
           text(need(jt[k], "beta_symmetry", file, tk), file, tk + ".beta_symmetry");
       if (sym == "odd") {
@@ -499,15 +499,17 @@ GaussianProcessAeroModel gp_model_from_json(const json& j, const std::string& fi
         fail(file, tk + ".beta_symmetry", "expected none, even or odd");
       }
       t.signal_variance =
-          number(need(jt[k], "signal_variance", file, tk), file, tk + ".signal_variance");
+          json_number(need(jt[k], "signal_variance", file, tk), file, tk + ".signal_variance");
       t.length_scales =
           numbers(need(jt[k], "length_scales", file, tk), file, tk + ".length_scales");
       p.terms.push_back(std::move(t));
     }
-    p.mean = number(need(jp, "mean", file, key), file, key + ".mean");
-    p.scale = number(need(jp, "scale", file, key), file, key + ".scale");
-    p.noise_variance = number(need(jp, "noise_variance", file, key), file, key + ".noise_variance");
-    p.log_likelihood = number(need(jp, "log_likelihood", file, key), file, key + ".log_likelihood");
+    p.mean = json_number(need(jp, "mean", file, key), file, key + ".mean");
+    p.scale = json_number(need(jp, "scale", file, key), file, key + ".scale");
+    p.noise_variance =
+        json_number(need(jp, "noise_variance", file, key), file, key + ".noise_variance");
+    p.log_likelihood =
+        json_number(need(jp, "log_likelihood", file, key), file, key + ".log_likelihood");
     const json& jpts = need(jp, "points", file, key);
     if (!jpts.is_array()) fail(file, key + ".points", "expected an array of rows");
     p.points.resize(static_cast<Eigen::Index>(jpts.size()),

@@ -17,13 +17,13 @@
 namespace vft::flightsim {
 namespace {
 
-bool is_space(char c) {
+bool is_table_space(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
 }
 
 // std::from_chars takes no leading '+', which the TP-1538 files use ("+5.0"); the whole token
 // must be one finite number (no "1.0x", no "inf").
-bool parse_number(std::string_view token, double& value) {
+bool parse_table_number(std::string_view token, double& value) {
   if (token.size() > 1 && token[0] == '+' && token[1] != '+' && token[1] != '-') {
     token.remove_prefix(1);
   }
@@ -139,7 +139,7 @@ std::vector<double> read_hifi_numbers(const std::filesystem::path& file, std::si
   int extra_column = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
-    if (is_space(text[pos])) {
+    if (is_table_space(text[pos])) {
       if (text[pos] == '\n') {
         ++line;
         column = 1;
@@ -151,11 +151,11 @@ std::vector<double> read_hifi_numbers(const std::filesystem::path& file, std::si
     }
     const std::size_t start = pos;
     const int token_column = column;
-    while (pos < text.size() && !is_space(text[pos])) ++pos;
+    while (pos < text.size() && !is_table_space(text[pos])) ++pos;
     column += static_cast<int>(pos - start);
     const std::string_view token(text.data() + start, pos - start);
     double value = 0;
-    if (!parse_number(token, value)) {
+    if (!parse_table_number(token, value)) {
       throw InputError({where, line, token_column, {}},
                        fmt::format("expected a finite number (value {} of {}, {}), got '{}'",
                                    found + 1, expected, shape, quoted(token)));

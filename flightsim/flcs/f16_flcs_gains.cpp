@@ -30,7 +30,7 @@ double break_frequency(const TomlTable& t, std::string_view key) {
   return t.number(key, NumberBounds{0.0, 1e4, true, false});
 }
 
-LeadLagCoeffs lead_lag(const TomlTable& t, std::string_view key) {
+LeadLagCoeffs read_lead_lag(const TomlTable& t, std::string_view key) {
   const auto v = t.number_array(key, 4);
   // (a s + b)/(c s + d) is stable and has no pole at s = 0 when c and d are both > 0.
   if (!(v[2] > 0 && v[3] > 0)) {
@@ -39,7 +39,7 @@ LeadLagCoeffs lead_lag(const TomlTable& t, std::string_view key) {
   return {v[0], v[1], v[2], v[3]};
 }
 
-Filter2Coeffs filter2(const TomlTable& t, std::string_view key) {
+Filter2Coeffs read_filter2(const TomlTable& t, std::string_view key) {
   const auto v = t.number_array(key, 6);
   // A second-order denominator d s^2 + e s + f is Hurwitz when d, e and f share a sign.
   if (!(v[3] > 0 && v[4] > 0 && v[5] > 0)) {
@@ -88,7 +88,7 @@ void read_pitch(const TomlTable& t, F16FlcsGains& g) {
   g.alpha_feedback_min_deg = alpha_limits[0];
   g.alpha_feedback_max_deg = alpha_limits[1];
   g.q_lag_rad_s = break_frequency(t, "q_lag_rad_s");
-  g.q_washout = lead_lag(t, "q_washout");
+  g.q_washout = read_lead_lag(t, "q_washout");
   g.nz_lag_rad_s = break_frequency(t, "nz_lag_rad_s");
   g.aoa_limiter_onset_deg = t.number("aoa_limiter_onset_deg", NumberBounds::closed(0, 90));
   g.aoa_limiter_gain = t.number("aoa_limiter_gain", kNonnegative);
@@ -102,8 +102,8 @@ void read_pitch(const TomlTable& t, F16FlcsGains& g) {
   g.sca_bias_air_lag_rad_s = break_frequency(t, "sca_bias_air_lag_rad_s");
   g.sca_bias_landing_deg = t.number("sca_bias_landing_deg", kAny);
   g.sca_bias_landing_lag_rad_s = break_frequency(t, "sca_bias_landing_lag_rad_s");
-  g.sca_leadlag = lead_lag(t, "sca_leadlag");
-  g.sca_filter2 = filter2(t, "sca_filter2");
+  g.sca_leadlag = read_lead_lag(t, "sca_leadlag");
+  g.sca_filter2 = read_filter2(t, "sca_filter2");
   g.pitch_forward_gain = t.number("forward_gain", kPositive);
   g.integrator_gain = t.number("integrator_gain", kPositive);
   g.integrator_limit_feedback_gain = t.number("integrator_limit_feedback_gain", kNonnegative);
@@ -119,27 +119,27 @@ void read_roll(const TomlTable& t, F16FlcsGains& g) {
   g.roll_stick_lag_rad_s = break_frequency(t, "stick_prefilter_lag_rad_s");
   g.roll_landing_gain = t.number("landing_gain", kPositive);
   g.roll_command_lag_rad_s = break_frequency(t, "command_lag_rad_s");
-  g.roll_command_feedback = lead_lag(t, "command_feedback");
+  g.roll_command_feedback = read_lead_lag(t, "command_feedback");
   // The exact solve of the shaping loop (F16Flcs::solve_roll_command) needs a feedback whose
   // direct gain (a K + b)/(c K + d) is >= 0 at every sample rate.
   if (g.roll_command_feedback[0] < 0 || g.roll_command_feedback[1] < 0) {
     throw t.error("command_feedback", "expected a >= 0 and b >= 0 (the loop solve needs them)");
   }
   g.p_lag_rad_s = break_frequency(t, "p_lag_rad_s");
-  g.p_filter2 = filter2(t, "p_filter2");
+  g.p_filter2 = read_filter2(t, "p_filter2");
   g.roll_forward_gain = t.number("forward_gain", kPositive);
 }
 
 void read_yaw(const TomlTable& t, F16FlcsGains& g) {
   g.pedal_lag_rad_s = break_frequency(t, "pedal_prefilter_lag_rad_s");
   g.r_lag_rad_s = break_frequency(t, "r_lag_rad_s");
-  g.yaw_p_filter2 = filter2(t, "p_filter2");
-  g.yaw_washout_1 = lead_lag(t, "washout_1");
-  g.yaw_washout_2 = lead_lag(t, "washout_2");
+  g.yaw_p_filter2 = read_filter2(t, "p_filter2");
+  g.yaw_washout_1 = read_lead_lag(t, "washout_1");
+  g.yaw_washout_2 = read_lead_lag(t, "washout_2");
   g.lateral_accel_gain_deg_per_g = t.number("lateral_accel_gain_deg_per_g", kAny);
   g.ari_gain = t.number("ari_gain", kAny);
   g.ari_fade_alpha_deg = t.number("ari_fade_alpha_deg", kPositive);
-  g.rudder_filter2 = filter2(t, "rudder_filter2");
+  g.rudder_filter2 = read_filter2(t, "rudder_filter2");
 }
 
 }  // namespace
@@ -163,7 +163,7 @@ F16FlcsGains F16FlcsGains::from_toml(const TomlDocument& doc) {
                                 NumberBounds{std::nullopt, 0.0, false, false});
 
   const TomlTable lef = root.table("lef");
-  g.lef_alpha_leadlag = lead_lag(lef, "alpha_leadlag");
+  g.lef_alpha_leadlag = read_lead_lag(lef, "alpha_leadlag");
   g.lef_alpha_gain = lef.number("alpha_gain", kAny);
   g.lef_q_over_p_gain_deg = lef.number("q_over_p_gain_deg", kAny);
   g.lef_bias_deg = lef.number("bias_deg", kAny);

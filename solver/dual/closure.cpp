@@ -12,7 +12,7 @@
 namespace vft::solver {
 namespace {
 
-double norm(const Vector3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+double closure_norm(const Vector3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 }  // namespace
 
@@ -23,7 +23,7 @@ ClosureReport check_closure(const DualMesh& dual) {
   const auto add = [&](LocalIndex node, const Vector3& outward) {
     if (node >= dual.owned_count) return;
     for (int d = 0; d < 3; ++d) sum[node][d] += outward[d];
-    area[node] += norm(outward);
+    area[node] += closure_norm(outward);
   };
   for (std::size_t e = 0; e < dual.edge_count(); ++e) {
     const auto [i, j] = dual.edges[e];
@@ -37,8 +37,8 @@ ClosureReport check_closure(const DualMesh& dual) {
   }
   ClosureReport report;
   for (std::size_t node = 0; node < owned; ++node) {
-    const double error =
-        area[node] > 0 ? norm(sum[node]) / area[node] : std::numeric_limits<double>::infinity();
+    const double error = area[node] > 0 ? closure_norm(sum[node]) / area[node]
+                                        : std::numeric_limits<double>::infinity();
     if (report.worst_node < 0 || error > report.max_relative_error) {
       report.max_relative_error = error;
       report.worst_node = static_cast<LocalIndex>(node);

@@ -18,22 +18,12 @@
 #include "solver/geometry/gmsh_session.hpp"
 #include "solver/geometry/input_hash.hpp"
 #include "solver/geometry/store_body.hpp"
+#include "solver/geometry/vec3.hpp"
 
 namespace vft::solver::geometry {
 namespace {
 
 namespace occ = gmsh::model::occ;
-using Vec3 = std::array<double, 3>;
-
-Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-Vec3 unit(const Vec3& a) { return (1 / norm(a)) * a; }
 double rad(double deg) { return deg * std::numbers::pi / 180; }
 
 // Body axes (x forward, y right, z down) -> mesh axes (x aft, y right, z up).

@@ -11,23 +11,16 @@
 
 #include "solver/geometry/geometry_error.hpp"
 #include "solver/geometry/node_triple.hpp"
+#include "solver/geometry/vec3.hpp"
 #include "solver/mesh/cell_geometry.hpp"
 
 namespace vft::solver::geometry {
 namespace {
 
-using Vec = std::array<double, 3>;
-
-Vec sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 // The six dihedral angles (degrees) of a tetrahedron: at the edge shared by the faces opposite
 // nodes k and l, pi minus the angle between those faces' outward normals.
 std::array<double, 6> dihedral_angles(const std::array<Point, 4>& p) {
-  std::array<Vec, 4> n{};
+  std::array<Vec3, 4> n{};
   constexpr std::array<std::array<int, 3>, 4> kOpposite{
       {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
   for (std::size_t k = 0; k < 4; ++k) {

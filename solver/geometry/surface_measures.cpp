@@ -3,16 +3,10 @@
 #include <array>
 #include <cmath>
 
+#include "solver/geometry/vec3.hpp"
+
 namespace vft::solver::geometry {
 namespace {
-
-using Vec = std::array<double, 3>;
-
-Vec sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 
 // Area vector and centroid of a polygonal face, as triangles fanned from its first node.
 template <class Visit>
@@ -23,10 +17,10 @@ void for_each_triangle(const Mesh& mesh, const BoundaryMarker& marker, Visit vis
     for (std::size_t k = 1; k + 1 < face.size(); ++k) {
       const Point& p1 = mesh.nodes[static_cast<std::size_t>(face[k])];
       const Point& p2 = mesh.nodes[static_cast<std::size_t>(face[k + 1])];
-      const Vec n = cross(sub(p1, p0), sub(p2, p0));
-      const Vec centroid{(p0[0] + p1[0] + p2[0]) / 3, (p0[1] + p1[1] + p2[1]) / 3,
-                         (p0[2] + p1[2] + p2[2]) / 3};
-      visit(Vec{0.5 * n[0], 0.5 * n[1], 0.5 * n[2]}, centroid);
+      const Vec3 n = cross(sub(p1, p0), sub(p2, p0));
+      const Vec3 centroid{(p0[0] + p1[0] + p2[0]) / 3, (p0[1] + p1[1] + p2[1]) / 3,
+                          (p0[2] + p1[2] + p2[2]) / 3};
+      visit(Vec3{0.5 * n[0], 0.5 * n[1], 0.5 * n[2]}, centroid);
     }
   }
 }
@@ -37,7 +31,7 @@ double marker_area(const Mesh& mesh, std::string_view marker_name) {
   const BoundaryMarker* marker = mesh.find_marker(marker_name);
   if (marker == nullptr) return 0;
   double area = 0;
-  for_each_triangle(mesh, *marker, [&](const Vec& n, const Vec&) {
+  for_each_triangle(mesh, *marker, [&](const Vec3& n, const Vec3&) {
     area += std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   });
   return area;
@@ -46,7 +40,7 @@ double marker_area(const Mesh& mesh, std::string_view marker_name) {
 double boundary_enclosed_volume(const Mesh& mesh) {
   double volume = 0;
   for (const auto& marker : mesh.markers) {
-    for_each_triangle(mesh, marker, [&](const Vec& n, const Vec& c) {
+    for_each_triangle(mesh, marker, [&](const Vec3& n, const Vec3& c) {
       volume += (c[0] * n[0] + c[1] * n[1] + c[2] * n[2]) / 3;
     });
   }

@@ -9,20 +9,20 @@
 namespace vft::solver {
 namespace {
 
-using Index = std::size_t;
+using IluIndex = std::size_t;
 
-Index at(std::int64_t i) { return static_cast<Index>(i); }
+IluIndex at(std::int64_t i) { return static_cast<IluIndex>(i); }
 
 }  // namespace
 
 void BlockIlu0::set_up_pattern(const BlockSparseMatrix& a) {
   row_count_ = a.row_count();
-  const auto rows = static_cast<Index>(row_count_);
+  const auto rows = static_cast<IluIndex>(row_count_);
   const auto a_offsets = a.row_offsets();
   const auto a_columns = a.columns();
   source_offsets_.assign(a_offsets.begin(), a_offsets.end());
   offsets_.assign(rows + 1, 0);
-  for (Index r = 0; r < rows; ++r) {
+  for (IluIndex r = 0; r < rows; ++r) {
     const auto begin = a_columns.begin() + a_offsets[r];
     const auto end = a_columns.begin() + a_offsets[r + 1];
     const auto owned = std::lower_bound(begin, end, row_count_) - begin;
@@ -30,13 +30,14 @@ void BlockIlu0::set_up_pattern(const BlockSparseMatrix& a) {
   }
   columns_.resize(at(offsets_[rows]));
   diagonal_.resize(rows);
-  for (Index r = 0; r < rows; ++r) {
+  for (IluIndex r = 0; r < rows; ++r) {
     const auto length = offsets_[r + 1] - offsets_[r];
     std::copy_n(a_columns.begin() + a_offsets[r], length, columns_.begin() + offsets_[r]);
     diagonal_[r] = offsets_[r] + (a.diagonal_slots()[r] - a_offsets[r]);
   }
-  Index longest = 0;
-  for (Index r = 0; r < rows; ++r) longest = std::max(longest, at(offsets_[r + 1] - offsets_[r]));
+  IluIndex longest = 0;
+  for (IluIndex r = 0; r < rows; ++r)
+    longest = std::max(longest, at(offsets_[r + 1] - offsets_[r]));
   work_row_.resize(longest);
   position_.assign(rows, -1);
   pattern_id_ = a.pattern_id();
@@ -55,21 +56,21 @@ template <class B>
 void BlockIlu0::eliminate(std::span<const Block> values, std::vector<B>& factors,
                           std::vector<B>& inverse_diagonal) {
   using Scalar = typename B::Scalar;
-  const auto rows = static_cast<Index>(row_count_);
+  const auto rows = static_cast<IluIndex>(row_count_);
   factors.resize(columns_.size());
   inverse_diagonal.resize(rows);
   // Row by row (the IKJ form of Gaussian elimination): row i, copied to a double work row, is
   // reduced by the rows k < i it couples to, each update kept only where row i already has a
   // block (no fill-in); the finished row is stored in the factors' precision.
-  for (Index i = 0; i < rows; ++i) {
+  for (IluIndex i = 0; i < rows; ++i) {
     const auto begin = offsets_[i];
     const auto length = at(offsets_[i + 1] - begin);
     const auto diagonal = at(diagonal_[i] - begin);
     Block* row = work_row_.data();
     std::copy_n(values.begin() + source_offsets_[i], length, row);
-    for (Index s = 0; s < length; ++s)
+    for (IluIndex s = 0; s < length; ++s)
       position_[at(columns_[at(begin) + s])] = static_cast<std::int64_t>(s);
-    for (Index s = 0; s < diagonal; ++s) {
+    for (IluIndex s = 0; s < diagonal; ++s) {
       const auto k = at(columns_[at(begin) + s]);
       const Block l = row[s] * inverse_diagonal[k].template cast<double>();
       row[s] = l;
@@ -78,7 +79,7 @@ void BlockIlu0::eliminate(std::span<const Block> values, std::vector<B>& factors
         if (p >= 0) row[at(p)].noalias() -= l * factors[at(t)].template cast<double>();
       }
     }
-    for (Index s = 0; s < length; ++s) position_[at(columns_[at(begin) + s])] = -1;
+    for (IluIndex s = 0; s < length; ++s) position_[at(columns_[at(begin) + s])] = -1;
 
     const Eigen::PartialPivLU<Block> lu(row[diagonal]);
     // A pivot block whose reciprocal condition is at round-off level leaves the solve no
@@ -92,12 +93,12 @@ void BlockIlu0::eliminate(std::span<const Block> values, std::vector<B>& factors
                       i, rcond));
     }
     inverse_diagonal[i] = lu.inverse().template cast<Scalar>();
-    for (Index s = 0; s < length; ++s) factors[at(begin) + s] = row[s].template cast<Scalar>();
+    for (IluIndex s = 0; s < length; ++s) factors[at(begin) + s] = row[s].template cast<Scalar>();
   }
 }
 
 void BlockIlu0::solve(std::span<const double> rhs, std::span<double> x) const {
-  const auto rows = static_cast<Index>(row_count_);
+  const auto rows = static_cast<IluIndex>(row_count_);
   if (!factored()) throw std::logic_error("BlockIlu0::solve before a successful factor()");
   if (rhs.size() != rows * block_size || x.size() < rows * block_size) {
     throw std::invalid_argument(fmt::format(
@@ -115,10 +116,10 @@ void BlockIlu0::solve(std::span<const double> rhs, std::span<double> x) const {
 template <class B>
 void BlockIlu0::substitute(const std::vector<B>& factors, const std::vector<B>& inverse_diagonal,
                            std::span<const double> rhs, double* xs) const {
-  const auto rows = static_cast<Index>(row_count_);
+  const auto rows = static_cast<IluIndex>(row_count_);
   using Vector = BlockVector5;
   // Forward: L y = rhs (unit diagonal), y kept in x.
-  for (Index i = 0; i < rows; ++i) {
+  for (IluIndex i = 0; i < rows; ++i) {
     Vector y = Eigen::Map<const Vector>(rhs.data() + block_size * i);
     for (auto s = offsets_[i]; s < diagonal_[i]; ++s) {
       y.noalias() -= factors[at(s)].template cast<double>() *
@@ -127,7 +128,7 @@ void BlockIlu0::substitute(const std::vector<B>& factors, const std::vector<B>& 
     Eigen::Map<Vector>(xs + block_size * i) = y;
   }
   // Backward: U x = y.
-  for (Index i = rows; i-- > 0;) {
+  for (IluIndex i = rows; i-- > 0;) {
     Vector y = Eigen::Map<const Vector>(xs + block_size * i);
     for (auto s = diagonal_[i] + 1; s < offsets_[i + 1]; ++s) {
       y.noalias() -= factors[at(s)].template cast<double>() *

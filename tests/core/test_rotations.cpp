@@ -17,11 +17,11 @@ using units::to_rad;
 // (2.2e-16), so 1e-14 leaves ~50x margin. Angles from atan2 are amplified by 1/cos(theta), up to
 // ~60 at the |theta| = 89 deg of the grid, hence the looser angle tolerance (the brief's 1e-12).
 constexpr double kMatrixTol = 1e-14;
-constexpr double kAngleTol = 1e-12;
+constexpr double kRotationAngleTol = 1e-12;
 // Central differences with step h: truncation h^2/6 |f'''| ~ 2e-11 for the O(1 rad/s) rates used,
 // round-off eps |f| / h ~ 1e-10 for O(1) angles; 1e-8 leaves ~100x margin over both.
-constexpr double kFdStep = 1e-5;
-constexpr double kFdTol = 1e-8;
+constexpr double kRotationFdStep = 1e-5;
+constexpr double kRotationFdTol = 1e-8;
 
 double angle_diff(double a, double b) { return std::remainder(a - b, 2.0 * units::pi); }
 
@@ -40,9 +40,9 @@ std::vector<EulerAngles> euler_grid() {
 }
 
 void expect_same_angles(const EulerAngles& a, const EulerAngles& b) {
-  EXPECT_NEAR(angle_diff(a.phi, b.phi), 0.0, kAngleTol);
-  EXPECT_NEAR(a.theta, b.theta, kAngleTol);
-  EXPECT_NEAR(angle_diff(a.psi, b.psi), 0.0, kAngleTol);
+  EXPECT_NEAR(angle_diff(a.phi, b.phi), 0.0, kRotationAngleTol);
+  EXPECT_NEAR(a.theta, b.theta, kRotationAngleTol);
+  EXPECT_NEAR(angle_diff(a.psi, b.psi), 0.0, kRotationAngleTol);
 }
 
 // A quaternion and its negative are the same rotation; compare on the sign that aligns them.
@@ -175,8 +175,8 @@ TEST(EulerRotation, GimbalLockReproducesDcm) {
         // Documented choice: psi = 0, the rotation about the vertical goes into phi.
         EXPECT_EQ(back.psi, 0.0);
         const double expected_phi = theta_deg > 0 ? e.phi - e.psi : e.phi + e.psi;
-        EXPECT_NEAR(angle_diff(back.phi, expected_phi), 0.0, kAngleTol);
-        EXPECT_NEAR(back.theta, e.theta, kAngleTol);
+        EXPECT_NEAR(angle_diff(back.phi, expected_phi), 0.0, kRotationAngleTol);
+        EXPECT_NEAR(back.theta, e.theta, kRotationAngleTol);
       }
     }
   }
@@ -222,12 +222,12 @@ TEST(EulerRotation, RateMatrixMatchesFiniteDifferenceAlongTrajectory) {
     if (i % 200 == 0) {
       const EulerAngles e = euler_from_dcm(B);
       ASSERT_LT(std::abs(e.theta), to_rad(70));  // keep E well conditioned
-      const EulerAngles ep = euler_from_dcm(propagate(B, omega, kFdStep));
-      const EulerAngles em = euler_from_dcm(propagate(B, omega, -kFdStep));
+      const EulerAngles ep = euler_from_dcm(propagate(B, omega, kRotationFdStep));
+      const EulerAngles em = euler_from_dcm(propagate(B, omega, -kRotationFdStep));
       Eigen::Vector3d fd;
       fd << angle_diff(ep.phi, em.phi), ep.theta - em.theta, angle_diff(ep.psi, em.psi);
-      fd /= 2.0 * kFdStep;
-      EXPECT_LT((fd - euler_rate_matrix(e) * omega).norm(), kFdTol) << "t = " << t;
+      fd /= 2.0 * kRotationFdStep;
+      EXPECT_LT((fd - euler_rate_matrix(e) * omega).norm(), kRotationFdTol) << "t = " << t;
       ++checked;
     }
     B = propagate(B, omega, dt);
@@ -243,12 +243,12 @@ TEST(QuaternionRotation, DerivativeMatchesFiniteDifference) {
     const Eigen::Vector3d omega = body_rate(t);
     if (i % 250 == 0) {
       const Quaternion q = quaternion_from_dcm(B);
-      const Quaternion qp = quaternion_from_dcm(propagate(B, omega, kFdStep));
-      const Quaternion qm = quaternion_from_dcm(propagate(B, omega, -kFdStep));
+      const Quaternion qp = quaternion_from_dcm(propagate(B, omega, kRotationFdStep));
+      const Quaternion qm = quaternion_from_dcm(propagate(B, omega, -kRotationFdStep));
       ASSERT_GT(q.q0, 0.1);  // away from the sign flip of the canonical form
-      const Eigen::Vector4d fd = (qp.vector() - qm.vector()) / (2.0 * kFdStep);
+      const Eigen::Vector4d fd = (qp.vector() - qm.vector()) / (2.0 * kRotationFdStep);
       const Quaternion qdot = quaternion_derivative(q, omega);
-      EXPECT_LT((fd - qdot.vector()).norm(), kFdTol) << "t = " << t;
+      EXPECT_LT((fd - qdot.vector()).norm(), kRotationFdTol) << "t = " << t;
       // The derivative is tangent to the unit sphere: |q| is preserved.
       EXPECT_NEAR(q.vector().dot(qdot.vector()), 0.0, kMatrixTol);
     }

@@ -6,7 +6,9 @@
 namespace vft {
 namespace {
 
-TomlDocument parse(const char* text) { return TomlDocument::parse_string(text, "test.toml"); }
+TomlDocument parse_toml_text(const char* text) {
+  return TomlDocument::parse_string(text, "test.toml");
+}
 
 // Runs f, expects an InputError, returns its one-line message.
 template <class F>
@@ -20,7 +22,7 @@ std::string error_of(F&& f) {
 }
 
 TEST(TomlReader, ReadsTypedValues) {
-  const auto doc = parse(R"(a = 1
+  const auto doc = parse_toml_text(R"(a = 1
 b = 2.5
 s = "x"
 flag = true
@@ -49,7 +51,7 @@ n = 2
 }
 
 TEST(TomlReader, DefaultsAndOptionals) {
-  const auto root = parse("x = 3\n").root();
+  const auto root = parse_toml_text("x = 3\n").root();
   EXPECT_DOUBLE_EQ(root.number_or("y", 7.0), 7.0);
   EXPECT_FALSE(root.optional_string("z").has_value());
   EXPECT_FALSE(root.optional_table("t").has_value());
@@ -57,7 +59,7 @@ TEST(TomlReader, DefaultsAndOptionals) {
 }
 
 TEST(TomlReader, ErrorsNameFileLineAndKey) {
-  const auto doc = parse("[mass]\nmass_kg = -1\nname = 5\n");
+  const auto doc = parse_toml_text("[mass]\nmass_kg = -1\nname = 5\n");
   const auto mass = doc.root().table("mass");
   EXPECT_EQ(error_of([&] { mass.number("mass_kg", NumberBounds::positive()); }),
             "test.toml:2:1: key 'mass.mass_kg': expected a number > 0, got -1");
@@ -68,7 +70,7 @@ TEST(TomlReader, ErrorsNameFileLineAndKey) {
 }
 
 TEST(TomlReader, BoundsAndChoices) {
-  const auto root = parse("f = 1.5\nk = \"hllc\"\nv = [1, 2]\n").root();
+  const auto root = parse_toml_text("f = 1.5\nk = \"hllc\"\nv = [1, 2]\n").root();
   EXPECT_NE(error_of([&] {
               root.number("f", NumberBounds::closed(0, 1));
             }).find("expected a number in [0, 1], got 1.5"),
@@ -85,21 +87,21 @@ TEST(TomlReader, BoundsAndChoices) {
 }
 
 TEST(TomlReader, UnknownKeyIsReportedWithItsLineAndTheKnownKeys) {
-  const auto doc = parse("[reference]\narea_m2 = 1\nspam_m = 2\n");
+  const auto doc = parse_toml_text("[reference]\narea_m2 = 1\nspam_m = 2\n");
   doc.root().table("reference").number("area_m2");
   EXPECT_EQ(error_of([&] { doc.reject_unknown_keys(); }),
             "test.toml:3:1: key 'reference.spam_m': unknown key (expected one of: area_m2)");
 }
 
 TEST(TomlReader, UnreadTableIsOneUnknownKey) {
-  const auto doc = parse("a = 1\n[extra]\nb = 2\nc = 3\n");
+  const auto doc = parse_toml_text("a = 1\n[extra]\nb = 2\nc = 3\n");
   doc.root().number("a");
   EXPECT_NE(error_of([&] { doc.reject_unknown_keys(); }).find("key 'extra': unknown key"),
             std::string::npos);
 }
 
 TEST(TomlReader, SyntaxErrorHasPosition) {
-  const std::string msg = error_of([] { parse("a = 1\nb = = 2\n"); });
+  const std::string msg = error_of([] { parse_toml_text("a = 1\nb = = 2\n"); });
   EXPECT_EQ(msg.rfind("test.toml:2:", 0), 0u) << msg;
   EXPECT_NE(msg.find("TOML syntax error"), std::string::npos);
 }
@@ -110,7 +112,7 @@ TEST(TomlReader, MissingFile) {
 }
 
 TEST(TomlReader, KeysComeInFileOrder) {
-  const auto root = parse("[s]\nzeta = 1\nalpha = 2\nmid = 3\n").root();
+  const auto root = parse_toml_text("[s]\nzeta = 1\nalpha = 2\nmid = 3\n").root();
   EXPECT_EQ(root.table("s").keys(), (std::vector<std::string>{"zeta", "alpha", "mid"}));
 }
 

@@ -93,7 +93,7 @@ TEST_F(CsvPilot, InterpolatesAndHoldsTrimForMissingColumns) {
   EXPECT_DOUBLE_EQ(m->duration_s(), 3.0);
 }
 
-std::string error_of(const std::filesystem::path& p) {
+std::string pilot_error_of(const std::filesystem::path& p) {
   try {
     load_time_history_pilot(p, {});
   } catch (const InputError& e) {
@@ -104,15 +104,16 @@ std::string error_of(const std::filesystem::path& p) {
 
 TEST_F(CsvPilot, MalformedFilesNameLineAndColumn) {
   auto p = write("time_s,stick_pitch\n0,0\n1,abc\n");
-  EXPECT_EQ(error_of(p), p.string() + ":3: key 'stick_pitch': 'abc' is not a number");
+  EXPECT_EQ(pilot_error_of(p), p.string() + ":3: key 'stick_pitch': 'abc' is not a number");
   p = write("time_s,stick_pich\n0,0\n");
-  EXPECT_NE(error_of(p).find(":1: key 'stick_pich': unknown column"), std::string::npos);
+  EXPECT_NE(pilot_error_of(p).find(":1: key 'stick_pich': unknown column"), std::string::npos);
   p = write("time_s,pedal\n0,0\n0,0.1\n");
-  EXPECT_NE(error_of(p).find(":3: key 'time_s': time 0 does not increase"), std::string::npos);
+  EXPECT_NE(pilot_error_of(p).find(":3: key 'time_s': time 0 does not increase"),
+            std::string::npos);
   p = write("time_s,pedal\n0,1.5\n");
-  EXPECT_NE(error_of(p).find(":2: key 'pedal': 1.5 is out of range"), std::string::npos);
+  EXPECT_NE(pilot_error_of(p).find(":2: key 'pedal': 1.5 is out of range"), std::string::npos);
   p = write("time_s,pedal\n0\n");
-  EXPECT_NE(error_of(p).find(":2: expected 2 values, got 1"), std::string::npos);
+  EXPECT_NE(pilot_error_of(p).find(":2: expected 2 values, got 1"), std::string::npos);
 }
 
 }  // namespace

@@ -22,8 +22,8 @@ using T = StevensLewisAeroTables;
 using units::to_rad;
 
 // Inputs in the book's units (deg), rates non-dimensional.
-AeroInput input(double alpha_deg, double beta_deg = 0, double el_deg = 0, double ail_deg = 0,
-                double rdr_deg = 0) {
+AeroInput sl_aero_input(double alpha_deg, double beta_deg = 0, double el_deg = 0,
+                        double ail_deg = 0, double rdr_deg = 0) {
   AeroInput in;
   in.alpha_rad = to_rad(alpha_deg);
   in.beta_rad = to_rad(beta_deg);
@@ -60,14 +60,14 @@ TEST_F(StevensLewisAeroTest, ReferenceGeometryIsTheBooksInSi) {
   EXPECT_DOUBLE_EQ(r.span_m, 30.0 * 0.3048);
   EXPECT_DOUBLE_EQ(r.chord_m, 11.32 * 0.3048);
   EXPECT_EQ(r.moment_reference_m, Eigen::Vector3d::Zero());
-  EXPECT_EQ(model().evaluate(input(5)).reference.area_m2, r.area_m2);
+  EXPECT_EQ(model().evaluate(sl_aero_input(5)).reference.area_m2, r.area_m2);
 }
 
 TEST_F(StevensLewisAeroTest, BreakpointsReproduceTheTableCells) {
   for (int a = 0; a < T::kAlpha; ++a) {
     for (int e = 0; e < T::kElevator; ++e) {
       const double alpha = T::alpha_deg.breakpoint(a), el = T::elevator_deg.breakpoint(e);
-      const AeroCoefficients c = model().evaluate(input(alpha, 0, el));
+      const AeroCoefficients c = model().evaluate(sl_aero_input(alpha, 0, el));
       EXPECT_CLOSE(c.CX, cell(tables().CX, a, e), kRadianRoundTrip) << alpha << ", " << el;
       EXPECT_CLOSE(c.Cm, cell(tables().CM, a, e), kRadianRoundTrip) << alpha << ", " << el;
       EXPECT_CLOSE(c.CZ, tables().CZ0[a] - 0.19 * el / 25.0, kRadianRoundTrip);
@@ -75,17 +75,17 @@ TEST_F(StevensLewisAeroTest, BreakpointsReproduceTheTableCells) {
     for (int b = 0; b < T::kAbsBeta; ++b) {
       const double alpha = T::alpha_deg.breakpoint(a), beta = T::abs_beta_deg.breakpoint(b);
       const double cl = tables().CL[a * T::kAbsBeta + b], cn = tables().CN[a * T::kAbsBeta + b];
-      EXPECT_CLOSE(model().evaluate(input(alpha, beta)).Cl, cl, kRadianRoundTrip);
-      EXPECT_CLOSE(model().evaluate(input(alpha, -beta)).Cl, -cl, kRadianRoundTrip);
-      EXPECT_CLOSE(model().evaluate(input(alpha, beta)).Cn, cn, kRadianRoundTrip);
+      EXPECT_CLOSE(model().evaluate(sl_aero_input(alpha, beta)).Cl, cl, kRadianRoundTrip);
+      EXPECT_CLOSE(model().evaluate(sl_aero_input(alpha, -beta)).Cl, -cl, kRadianRoundTrip);
+      EXPECT_CLOSE(model().evaluate(sl_aero_input(alpha, beta)).Cn, cn, kRadianRoundTrip);
     }
     for (int b = 0; b < T::kBeta; ++b) {
       // Aileron 20 deg and rudder 30 deg are the book's unit deflections: the increments
       // DLDA ... DNDR appear as they are in the table.
       const double alpha = T::alpha_deg.breakpoint(a), beta = T::beta_deg.breakpoint(b);
-      const AeroCoefficients base = model().evaluate(input(alpha, beta));
-      const AeroCoefficients ail = model().evaluate(input(alpha, beta, 0, 20));
-      const AeroCoefficients rdr = model().evaluate(input(alpha, beta, 0, 0, 30));
+      const AeroCoefficients base = model().evaluate(sl_aero_input(alpha, beta));
+      const AeroCoefficients ail = model().evaluate(sl_aero_input(alpha, beta, 0, 20));
+      const AeroCoefficients rdr = model().evaluate(sl_aero_input(alpha, beta, 0, 0, 30));
       const int i = a * T::kBeta + b;
       EXPECT_CLOSE(ail.Cl - base.Cl, tables().DLDA[i], kRadianRoundTrip) << alpha << ", " << beta;
       EXPECT_CLOSE(ail.Cn - base.Cn, tables().DNDA[i], kRadianRoundTrip) << alpha << ", " << beta;
@@ -102,13 +102,13 @@ TEST_F(StevensLewisAeroTest, MidpointsAreAveragesOfTheNeighbouringCells) {
       const double el = T::elevator_deg.breakpoint(e) + 6.0;
       const double centre = 0.25 * (cell(tables().CX, a, e) + cell(tables().CX, a + 1, e) +
                                     cell(tables().CX, a, e + 1) + cell(tables().CX, a + 1, e + 1));
-      EXPECT_CLOSE(model().evaluate(input(alpha, 0, el)).CX, centre, kRadianRoundTrip);
+      EXPECT_CLOSE(model().evaluate(sl_aero_input(alpha, 0, el)).CX, centre, kRadianRoundTrip);
       const double edge = 0.5 * (cell(tables().CM, a, e) + cell(tables().CM, a + 1, e));
-      EXPECT_CLOSE(model().evaluate(input(alpha, 0, T::elevator_deg.breakpoint(e))).Cm, edge,
-                   kRadianRoundTrip);
+      EXPECT_CLOSE(model().evaluate(sl_aero_input(alpha, 0, T::elevator_deg.breakpoint(e))).Cm,
+                   edge, kRadianRoundTrip);
     }
     // Damping, through q_hat = 1: CXq at the midpoint.
-    AeroInput in = input(T::alpha_deg.breakpoint(a) + 2.5);
+    AeroInput in = sl_aero_input(T::alpha_deg.breakpoint(a) + 2.5);
     const double without_rate = model().evaluate(in).CX;
     in.q_hat = 1;
     const double cxq = 0.5 * (tables().damping[a * T::kDamping + T::CXq] +
@@ -121,30 +121,30 @@ TEST_F(StevensLewisAeroTest, ExtrapolatesLinearlyWithTheEndIntervalsAsTheBook) {
   // alpha 50 = 45 + 5: A(9) + (A(9) - A(8)); alpha -15: A(-2) + (A(-2) - A(-1)); el 36 and -36.
   const int last = T::kAlpha - 1;
   const int el0 = 2;  // el = 0 column
-  EXPECT_CLOSE(model().evaluate(input(50)).CX,
+  EXPECT_CLOSE(model().evaluate(sl_aero_input(50)).CX,
                2 * cell(tables().CX, last, el0) - cell(tables().CX, last - 1, el0),
                kRadianRoundTrip);
-  EXPECT_CLOSE(model().evaluate(input(-15)).Cm,
+  EXPECT_CLOSE(model().evaluate(sl_aero_input(-15)).Cm,
                2 * cell(tables().CM, 0, el0) - cell(tables().CM, 1, el0), kRadianRoundTrip);
-  EXPECT_CLOSE(model().evaluate(input(0, 0, 36)).Cm,
+  EXPECT_CLOSE(model().evaluate(sl_aero_input(0, 0, 36)).Cm,
                2 * cell(tables().CM, 2, 4) - cell(tables().CM, 2, 3), kRadianRoundTrip);
-  EXPECT_CLOSE(model().evaluate(input(0, 0, -36)).CX,
+  EXPECT_CLOSE(model().evaluate(sl_aero_input(0, 0, -36)).CX,
                2 * cell(tables().CX, 2, 0) - cell(tables().CX, 2, 1), kRadianRoundTrip);
   // |beta| = 35: CL(alpha, 30) + (CL(30) - CL(25)), odd in beta.
   const int a10 = 4;
   const double cl = 2 * tables().CL[a10 * T::kAbsBeta + 6] - tables().CL[a10 * T::kAbsBeta + 5];
-  EXPECT_CLOSE(model().evaluate(input(10, 35)).Cl, cl, kRadianRoundTrip);
-  EXPECT_CLOSE(model().evaluate(input(10, -35)).Cl, -cl, kRadianRoundTrip);
+  EXPECT_CLOSE(model().evaluate(sl_aero_input(10, 35)).Cl, cl, kRadianRoundTrip);
+  EXPECT_CLOSE(model().evaluate(sl_aero_input(10, -35)).Cl, -cl, kRadianRoundTrip);
   // CZ0 at alpha 55: two cells beyond the end.
-  EXPECT_CLOSE(model().evaluate(input(55)).CZ, 3 * tables().CZ0[last] - 2 * tables().CZ0[last - 1],
-               kRadianRoundTrip);
+  EXPECT_CLOSE(model().evaluate(sl_aero_input(55)).CZ,
+               3 * tables().CZ0[last] - 2 * tables().CZ0[last - 1], kRadianRoundTrip);
 }
 
 TEST_F(StevensLewisAeroTest, LateralCoefficientsAreOddAndLongitudinalEvenInBeta) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> alpha(-12, 48), beta(0, 33), el(-25, 25);
   for (int i = 0; i < 200; ++i) {
-    AeroInput plus = input(alpha(rng), beta(rng), el(rng));
+    AeroInput plus = sl_aero_input(alpha(rng), beta(rng), el(rng));
     plus.q_hat = 0.01;
     AeroInput minus = plus;
     minus.beta_rad = -plus.beta_rad;
@@ -160,7 +160,7 @@ TEST_F(StevensLewisAeroTest, LateralCoefficientsAreOddAndLongitudinalEvenInBeta)
 
 TEST_F(StevensLewisAeroTest, BuildUpTermsAreTheBooks) {
   // CY = -0.02 beta + 0.021 ail/20 + 0.086 rdr/30 (deg) + CYr r_hat + CYp p_hat.
-  AeroInput in = input(0, 4, 0, 10, -15);
+  AeroInput in = sl_aero_input(0, 4, 0, 10, -15);
   in.p_hat = 0.02;
   in.r_hat = -0.03;
   const int a0 = 2;  // alpha = 0 row
@@ -169,14 +169,14 @@ TEST_F(StevensLewisAeroTest, BuildUpTermsAreTheBooks) {
                -0.02 * 4 + 0.021 * 0.5 + 0.086 * -0.5 + d[T::CYr] * -0.03 + d[T::CYp] * 0.02,
                kRadianRoundTrip);
   // CZ = CZ0 (1 - (beta/57.3)^2) - 0.19 el/25 + CZq q_hat: the book's 57.3, not 180/pi.
-  in = input(0, 10, 5);
+  in = sl_aero_input(0, 10, 5);
   in.q_hat = 0.01;
   EXPECT_CLOSE(
       model().evaluate(in).CZ,
       tables().CZ0[a0] * (1 - (10 / 57.3) * (10 / 57.3)) - 0.19 * 5 / 25 + d[T::CZq] * 0.01,
       kRadianRoundTrip);
   // No cg transfer: Cm does not contain CZ.
-  EXPECT_CLOSE(model().evaluate(input(0)).Cm, cell(tables().CM, a0, 2), kRadianRoundTrip);
+  EXPECT_CLOSE(model().evaluate(sl_aero_input(0)).Cm, cell(tables().CM, a0, 2), kRadianRoundTrip);
 }
 
 TEST_F(StevensLewisAeroTest, AnalyticJacobianMatchesCentralDifferences) {
@@ -184,8 +184,8 @@ TEST_F(StevensLewisAeroTest, AnalyticJacobianMatchesCentralDifferences) {
   // differences are exact but for round-off: ~1e-16 * O(1) / 1e-4 = 1e-12.
   constexpr testing::Tolerance kCentral{1e-9, 1e-9};
   for (const AeroInput& base :
-       {input(12.3, 7.1, -3.3, 4.4, -6.2), input(-7.2, -13.7, 17.9, -11.0, 22.0),
-        input(41.1, 23.3, 9.7, 15.5, 3.3), input(52.0, -36.0, 30.0, 1.0, -2.0)}) {
+       {sl_aero_input(12.3, 7.1, -3.3, 4.4, -6.2), sl_aero_input(-7.2, -13.7, 17.9, -11.0, 22.0),
+        sl_aero_input(41.1, 23.3, 9.7, 15.5, 3.3), sl_aero_input(52.0, -36.0, 30.0, 1.0, -2.0)}) {
     AeroInput in = base;
     in.p_hat = 0.03;
     in.q_hat = -0.02;
@@ -203,7 +203,7 @@ TEST_F(StevensLewisAeroTest, AnalyticJacobianMatchesCentralDifferences) {
 
 TEST_F(StevensLewisAeroTest, JacobianAtABreakpointIsTheSlopeAbove) {
   // alpha = el = beta = 0 are exact in radians: the slopes of the intervals above them.
-  const AeroInput in = input(0, 0, 0);
+  const AeroInput in = sl_aero_input(0, 0, 0);
   const AeroJacobian j = model().jacobian(in);
   const double per_rad = 1.0 / units::deg;
   EXPECT_DOUBLE_EQ(j(0, static_cast<int>(AeroVariable::alpha)),

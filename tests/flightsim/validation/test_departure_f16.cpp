@@ -24,7 +24,7 @@
 namespace vft::flightsim {
 namespace {
 
-std::vector<std::vector<double>> read_csv(const std::string& path) {
+std::vector<std::vector<double>> read_departure_csv(const std::string& path) {
   std::ifstream f(path);
   std::vector<std::vector<double>> rows;
   std::string line;
@@ -42,7 +42,7 @@ std::vector<std::vector<double>> read_csv(const std::string& path) {
 TEST(DepartureF16, ReproducesTheDerivedCsv) {
   const std::string path = std::string(VFT_SHARED_DIR) +
                            "/validation/f16/stevens_lewis/derived_departure_parameters.csv";
-  const auto rows = read_csv(path);
+  const auto rows = read_departure_csv(path);
   ASSERT_EQ(rows.size(), 12u) << path;
   const StevensLewisAero aero;
   const MassProperties mass = f16_mass_properties(0.35);

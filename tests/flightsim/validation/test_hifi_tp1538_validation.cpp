@@ -97,7 +97,7 @@ TEST(HifiTp1538Validation, FlapRetractedNormalForceMatchesThePublicLefTranscript
 // --- Cross-model check against Stevens & Lewis -------------------------------------------
 
 // A CSV of numbers with one header line, as in shared/validation/f16/stevens_lewis.
-std::vector<std::vector<double>> read_csv(const fs::path& file) {
+std::vector<std::vector<double>> read_hifi_csv(const fs::path& file) {
   std::ifstream in(file);
   EXPECT_TRUE(in) << "cannot open " << file;
   std::vector<std::vector<double>> rows;
@@ -131,9 +131,9 @@ struct MaxError {
 // too), CZ = CZ0(alpha) (1 - (beta/57.3)^2) - 0.19 el/25; no beta term in CX, CM.
 MaxError compare_with_stevens_lewis(double beta_deg, double qbar_over_ps, testing::Tolerance cx_tol,
                                     testing::Tolerance cm_tol, testing::Tolerance cz_tol) {
-  const auto cx = read_csv(stevens_lewis_dir() / "aero_CX_alpha_el.csv");
-  const auto cm = read_csv(stevens_lewis_dir() / "aero_CM_alpha_el.csv");
-  const auto cz0 = read_csv(stevens_lewis_dir() / "aero_CZ0_alpha.csv");
+  const auto cx = read_hifi_csv(stevens_lewis_dir() / "aero_CX_alpha_el.csv");
+  const auto cm = read_hifi_csv(stevens_lewis_dir() / "aero_CM_alpha_el.csv");
+  const auto cz0 = read_hifi_csv(stevens_lewis_dir() / "aero_CZ0_alpha.csv");
   EXPECT_EQ(cx.size(), 12u);
   EXPECT_EQ(cm.size(), cx.size());
   EXPECT_EQ(cz0.size(), cx.size());
@@ -197,7 +197,7 @@ TEST(HifiTp1538Validation, AgreesWithStevensLewisAtLowAlphaWithTheFlapScheduled)
 // The comparison needs the flap on its schedule: held retracted, CX at alpha 15 deg is off by
 // 0.07 (the flap-down basic tables are what Stevens & Lewis tabulate at high alpha).
 TEST(HifiTp1538Validation, WithoutTheFlapScheduleStevensLewisIsNotMatched) {
-  const auto cx = read_csv(stevens_lewis_dir() / "aero_CX_alpha_el.csv");
+  const auto cx = read_hifi_csv(stevens_lewis_dir() / "aero_CX_alpha_el.csv");
   ASSERT_GE(cx.size(), 6u);
   ASSERT_EQ(cx[5][0], 15.0);
   const double retracted = model().evaluate(input(15, 0, 0, 0)).CX;

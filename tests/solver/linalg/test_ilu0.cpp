@@ -18,7 +18,7 @@ using Edge = std::array<LocalIndex, 2>;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-VectorXd as_vector(const std::vector<double>& v) {
+VectorXd ilu_as_vector(const std::vector<double>& v) {
   return Eigen::Map<const VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
@@ -44,7 +44,7 @@ TEST(BlockIlu0, IsAnExactSolveForABlockTridiagonalMatrix) {
   a.multiply(x, ax);
   // Backward-stable LU of a well-conditioned (dominance 1.05 on a chain, condition number of
   // order 100) system: residual of order n * eps * ||A|| ||x||, far below 1e-12 relative.
-  EXPECT_LE((as_vector(ax) - as_vector(b)).norm(), 1e-12 * as_vector(b).norm());
+  EXPECT_LE((ilu_as_vector(ax) - ilu_as_vector(b)).norm(), 1e-12 * ilu_as_vector(b).norm());
 }
 
 // Reference ILU(0): elimination on a dense array of blocks, every update outside the pattern
@@ -113,13 +113,13 @@ TEST(BlockIlu0, EqualsDenseEliminationRestrictedToTheSparsityPattern) {
   BlockIlu0 m;
   m.factor(a);
   const std::vector<double> r = testing::random_vector({}, n, 17);
-  const VectorXd z = as_vector(ilu_solve(m, r));
-  const VectorXd reference = lu.partialPivLu().solve(as_vector(r));
+  const VectorXd z = ilu_as_vector(ilu_solve(m, r));
+  const VectorXd reference = lu.partialPivLu().solve(ilu_as_vector(r));
   // Two factorizations of a well-conditioned matrix (dominance 1.1) in different operation
   // orders: they agree to a modest multiple of eps times the condition number.
   EXPECT_LE((z - reference).norm(), 1e-11 * reference.norm());
   // The pattern does fill in, so this is not the exact inverse: ILU(0) differs from LU here.
-  const VectorXd exact = dense.partialPivLu().solve(as_vector(r));
+  const VectorXd exact = dense.partialPivLu().solve(ilu_as_vector(r));
   EXPECT_GT((z - exact).norm(), 1e-6 * exact.norm());
 }
 
@@ -169,9 +169,10 @@ TEST(BlockIlu0, RefactoringWithTheSamePatternMatchesAFreshFactor) {
   reused.factor(b);
   EXPECT_EQ(reused.row_count(), 2);
   const std::vector<double> rb = testing::random_vector({}, 2, 3);
-  const VectorXd zb = as_vector(ilu_solve(reused, rb));
+  const VectorXd zb = ilu_as_vector(ilu_solve(reused, rb));
   // Two nodes coupled both ways: no fill-in, ILU(0) = LU, so this is the exact solution.
-  EXPECT_LE((testing::to_dense(b) * zb - as_vector(rb)).norm(), 1e-13 * as_vector(rb).norm());
+  EXPECT_LE((testing::to_dense(b) * zb - ilu_as_vector(rb)).norm(),
+            1e-13 * ilu_as_vector(rb).norm());
 }
 
 TEST(BlockIlu0, SingularPivotBlockIsReportedWithItsRow) {

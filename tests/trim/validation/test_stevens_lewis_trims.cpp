@@ -19,7 +19,7 @@ namespace {
 using units::deg;
 using units::ft;
 
-AircraftModel book_f16() {
+AircraftModel book_trim_f16() {
   AircraftParts parts;
   parts.aero = std::make_shared<StevensLewisAero>();
   parts.engine = std::make_shared<StevensLewisEngine>();
@@ -36,7 +36,7 @@ void expect_printed(double value, double printed, double half_unit, const char* 
 }
 
 TEST(StevensLewisTrim, LevelFlight502FtPerSecondSeaLevel) {
-  const AircraftModel f16 = book_f16();
+  const AircraftModel f16 = book_trim_f16();
   const TrimmableAircraftModel plant(f16);
   trim::TrimTarget t;
   t.kind = trim::TrimKind::wings_level;
@@ -53,7 +53,7 @@ TEST(StevensLewisTrim, LevelFlight502FtPerSecondSeaLevel) {
 }
 
 TEST(StevensLewisTrim, CoordinatedTurnPoint3RadPerSecond) {
-  const AircraftModel f16 = book_f16();
+  const AircraftModel f16 = book_trim_f16();
   const TrimmableAircraftModel plant(f16);
   trim::TrimTarget t;
   t.kind = trim::TrimKind::coordinated_turn;
@@ -84,7 +84,7 @@ TEST(StevensLewisTrim, CoordinatedTurnPoint3RadPerSecond) {
 }
 
 TEST(StevensLewisTrim, ImpossibleTrimFailsClearly) {
-  const AircraftModel f16 = book_f16();
+  const AircraftModel f16 = book_trim_f16();
   const TrimmableAircraftModel plant(f16);
   trim::TrimTarget t;
   t.airspeed_m_s = 30.0;  // far below the F-16's stall speed
