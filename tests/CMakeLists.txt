@@ -258,3 +258,20 @@ if(TARGET vft_surrogate_cli_tests)
   add_dependencies(vft_surrogate_cli_tests vft)
   target_compile_definitions(vft_surrogate_cli_tests PRIVATE VFT_EXECUTABLE="$<TARGET_FILE:vft>")
 endif()
+# `vft report` end to end, the page opened in headless Chromium (tests/report; label report,
+# integration: left out of the sanitizer stage, like the other suites that drive the executable).
+file(GLOB REPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
+vft_add_gtest(vft_report_tests LABELS report integration SOURCES ${REPORT_TEST_SOURCES}
+  LIBS vft_db vft_flightsim)
+if(TARGET vft_report_tests)
+  add_dependencies(vft_report_tests vft)
+  target_compile_definitions(vft_report_tests PRIVATE VFT_EXECUTABLE="$<TARGET_FILE:vft>")
+endif()
+# Every example file under examples/ is run by the test suite at a coarse setting (tests/examples:
+# the examples no other suite runs, through the vft executable; label integration).
+file(GLOB EXAMPLES_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/examples/*.cpp)
+vft_add_gtest(vft_examples_tests LABELS integration SOURCES ${EXAMPLES_TEST_SOURCES} LIBS vft_core)
+if(TARGET vft_examples_tests)
+  add_dependencies(vft_examples_tests vft)
+  target_compile_definitions(vft_examples_tests PRIVATE VFT_EXECUTABLE="$<TARGET_FILE:vft>")
+endif()

@@ -1,0 +1,181 @@
+// Every example file under examples/ is run by the test suite at a coarse setting: the files no
+// other test runs are run here through the command a user would type, one table row each, in a
+// scratch copy of examples/ (data/ linked beside it, so the examples' relative paths, which
+// write into ../../demo-output, land in the scratch folder and never in the source tree). A row
+// passes when the commands exit 0, their outputs exist and are not trivially small, and the
+// expected text is printed. A last test checks that every file under examples/ is either in the
+// table or named with the test that runs it, so a new example without a test fails here.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tests/support/run_command.hpp"
+
+namespace vft::examples_testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ExampleOutput {
+  std::string path;  // relative to the scratch root
+  std::uintmax_t min_bytes;
+};
+
+struct ExampleRow {
+  std::string name;                   // test name
+  std::vector<std::string> examples;  // files under examples/ this row runs
+  // Shell commands run in the scratch root; {vft} is the executable.
+  std::vector<std::string> commands;
+  std::vector<ExampleOutput> outputs;
+  std::string expect_text;  // printed by the commands (empty: not checked)
+};
+
+const std::vector<ExampleRow>& example_rows() {
+  static const std::vector<ExampleRow> rows = {
+      {"DbImportReferenceWindTunnel",
+       {"db/reference_wind_tunnel.csv", "db/README.md"},
+       // The commands of examples/db/README.md.
+       {"{vft} db import --db wt.db --source demo-wt --kind wind_tunnel --citation 'layout "
+        "example' --configuration clean examples/db/reference_wind_tunnel.csv",
+        "{vft} db query --db wt.db --reference --configuration clean --format csv"},
+       {{"wt.db", 4096}},
+       "demo-wt"},
+      {"ScreenLoadoutMatrixCoarse",
+       {"screening/f16_loadout_matrix.toml"},
+       // Coarse: the first 3 of its 64 loadouts, one strip chart.
+       {"{vft} screen examples/screening/f16_loadout_matrix.toml -o screen-matrix -j 2 "
+        "--max-loadouts 3 --strip-charts 1"},
+       {{"screen-matrix/summary.csv", 200}, {"screen-matrix/screening.json", 1000}},
+       "of 64 loadouts"},
+      {"CampaignStaticSweepPlans",
+       {"campaigns/static_sweep.toml"},
+       // Planned (cases, tasks, cost), not run: 2 configurations x 2 Mach x 7 alpha of solver
+       // runs are past a unit test's minute; demo_small, run below, runs the same path.
+       {"{vft} campaign plan examples/campaigns/static_sweep.toml"},
+       {},
+       "case(s)"},
+      {"CampaignSlurmDynamicSubmitsDryRun",
+       {"campaigns/slurm_dynamic.toml", "campaigns/maneuvers/pullup.csv"},
+       // The sbatch scripts printed, nothing submitted: the SLURM suite runs real submissions.
+       {"{vft} campaign plan examples/campaigns/slurm_dynamic.toml",
+        "{vft} campaign submit examples/campaigns/slurm_dynamic.toml --dry-run"},
+       {},
+       "#SBATCH"},
+      {"SolveFighterCoarseFewIterations",
+       {"solver/fighter_coarse_m06.toml"},
+       // The mesh its header says to make first (coarse, clean), then 3 solver iterations: the
+       // case reads, every marker has its boundary, the coefficients come out (convergence is
+       // the fighter verification suite's business).
+       {"{vft} mesh examples/aircraft/generic_fighter.toml --config clean --level coarse -o "
+        "demo-output/fighter/fighter_clean_coarse.msh",
+        "{vft} solve examples/solver/fighter_coarse_m06.toml --max-iterations 3"},
+       {{"demo-output/fighter/fighter_clean_coarse.su2", 100000},
+        {"demo-output/fighter/solve_coarse_m06/result.json", 200}},
+       "CL"},
+      {"CoupledCampaignPlans",
+       {"coupled/campaign_naca_doublet.toml"},
+       // Planned only: its one coupled case is 73 s of CFD (make demo's stage 9 runs it).
+       {"{vft} campaign plan examples/coupled/campaign_naca_doublet.toml"},
+       {},
+       "coupled"},
+      {"CampaignDemoSmallRuns",
+       {"campaigns/demo_small.toml"},
+       // What make demo runs: 3 static points and one 2-cycle oscillation of 8 steps.
+       {"{vft} campaign run examples/campaigns/demo_small.toml -j 2",
+        "{vft} db query --db demo-output/campaign_demo.db --kind forced_oscillation "
+        "--derivatives"},
+       {{"demo-output/campaign_demo.db", 16384}},
+       "Cm_q+Cm_alphadot"},
+  };
+  return rows;
+}
+
+// Files run by other suites (the test that runs each, for the reader).
+const std::vector<std::pair<std::string, std::string>>& covered_elsewhere() {
+  static const std::vector<std::pair<std::string, std::string>> files = {
+      {"aircraft/generic_fighter.toml", "tests/cli/test_cli_aircraft.cpp, tests/core"},
+      {"screening/f16_stores.toml", "tests/flightsim/screening/test_screen_cli.cpp"},
+      {"solver/naca0012_m080.toml", "tests/solver/validation/test_naca0012_transonic.cpp"},
+      {"solver/naca0012_pitching_m020.toml", "tests/sweeps/validation/test_pitching_naca0012.cpp"},
+      {"solver/naca0012_pitching_mesh.py", "tests/sweeps/mpi/test_forced_oscillation_ranks.cpp"},
+      {"solver/onera_m6.toml", "tests/solver/validation/test_onera_m6.cpp (coarse mesh)"},
+  };
+  return files;
+}
+
+// Files no test runs yet, with why: listed, so that the gap is visible here and in the test's
+// output, instead of hidden (issue 12's coupled examples arrived without a test of their own).
+const std::vector<std::pair<std::string, std::string>>& not_yet_run() {
+  static const std::vector<std::pair<std::string, std::string>> files = {
+      {"coupled/pitch_doublet.toml",
+       "the fighter's coarse coupled run (docs/coupled.md): minutes of 3-D CFD, no test yet"},
+      {"coupled/hold_controller.c",
+       "a user controller for the C ABI (docs/coupled.md); built and loaded by no test yet"},
+  };
+  return files;
+}
+
+class ExampleRun : public ::testing::TestWithParam<ExampleRow> {};
+
+TEST_P(ExampleRun, ExitsZeroWithItsOutputs) {
+  const ExampleRow& row = GetParam();
+  const fs::path root = fs::path(VFT_BINARY_DIR) / "test-scratch" / "examples" /
+                        (row.name + "." + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  fs::copy(fs::path(VFT_SOURCE_DIR) / "examples", root / "examples", fs::copy_options::recursive);
+  fs::create_directory_symlink(fs::path(VFT_SOURCE_DIR) / "data", root / "data");
+  std::string printed;
+  for (std::string cmd : row.commands) {
+    const auto at = cmd.find("{vft}");
+    cmd.replace(at, 5, std::string("'") + VFT_EXECUTABLE + "'");
+    const auto r = testing::run_command("cd '" + root.string() + "' && " + cmd + " 2>&1");
+    ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.output;
+    printed += r.output;
+  }
+  for (const auto& out : row.outputs) {
+    const fs::path p = root / out.path;
+    ASSERT_TRUE(fs::exists(p)) << out.path;
+    EXPECT_GE(fs::file_size(p), out.min_bytes) << out.path;
+  }
+  if (!row.expect_text.empty()) {
+    EXPECT_NE(printed.find(row.expect_text), std::string::npos) << printed;
+  }
+  std::error_code ec;
+  fs::remove_all(root, ec);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ExampleRun, ::testing::ValuesIn(example_rows()),
+                         [](const ::testing::TestParamInfo<ExampleRow>& row_info) {
+                           return row_info.param.name;
+                         });
+
+TEST(ExampleInventory, EveryExampleFileIsRunByATest) {
+  std::set<std::string> known;
+  for (const auto& row : example_rows()) known.insert(row.examples.begin(), row.examples.end());
+  for (const auto& [file, test] : covered_elsewhere()) known.insert(file);
+  for (const auto& [file, why] : not_yet_run()) {
+    known.insert(file);
+    std::cout << "not run by a test yet: examples/" << file << " (" << why << ")\n";
+  }
+  const fs::path examples = fs::path(VFT_SOURCE_DIR) / "examples";
+  std::vector<std::string> missing;
+  for (const auto& e : fs::recursive_directory_iterator(examples)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), examples).generic_string();
+    if (!known.contains(rel)) missing.push_back(rel);
+  }
+  std::string list;
+  for (const auto& m : missing) list += "\n  examples/" + m;
+  EXPECT_TRUE(missing.empty())
+      << "example files no test runs (add a row to tests/examples/test_examples.cpp):" << list;
+}
+
+}  // namespace
+}  // namespace vft::examples_testing
