@@ -7,7 +7,7 @@
 namespace vft::solver {
 namespace {
 
-Eigen::Vector3d vec(const Vector3& v) { return {v[0], v[1], v[2]}; }
+Eigen::Vector3d to_eigen(const Vector3& v) { return {v[0], v[1], v[2]}; }
 Vector3 arr(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
@@ -40,15 +40,15 @@ void RigidMeshMotion::move(const RigidPose& pose, DualMesh& mesh, GridFluxes& gr
   const Eigen::Vector3d v0 = pose.velocity - omega.cross(pose.pivot + pose.translation);
   const auto place = [&](const Vector3& normal, const Vector3& moment, Vector3& n_out,
                          Vector3& m_out) {
-    const Eigen::Vector3d n = r * vec(normal);
-    const Eigen::Vector3d m = r * vec(moment) + t.cross(n);
+    const Eigen::Vector3d n = r * to_eigen(normal);
+    const Eigen::Vector3d m = r * to_eigen(moment) + t.cross(n);
     n_out = arr(n);
     m_out = arr(m);
     return v0.dot(n) + omega.dot(m);
   };
 
   for (std::size_t i = 0; i < reference_.coordinates.size(); ++i) {
-    mesh.coordinates[i] = arr(r * vec(reference_.coordinates[i]) + t);
+    mesh.coordinates[i] = arr(r * to_eigen(reference_.coordinates[i]) + t);
   }
   grid.edges.resize(reference_.edge_normals.size());
   for (std::size_t e = 0; e < reference_.edge_normals.size(); ++e) {

@@ -6,21 +6,16 @@
 
 #include "solver/output/gather.hpp"
 #include "solver/output/hdf5_file.hpp"
+#include "solver/parallel/mpi_call.hpp"
 
 namespace vft::solver {
 namespace {
-
-int rank_of(MPI_Comm comm) {
-  int r = 0;
-  MPI_Comm_rank(comm, &r);
-  return r;
-}
 
 // Runs fn on the root; every rank throws if it failed there (no rank is left waiting).
 template <class F>
 void on_root(MPI_Comm comm, F&& fn) {
   std::string message;
-  if (rank_of(comm) == 0) {
+  if (comm_rank(comm) == 0) {
     try {
       fn();
     } catch (const std::exception& e) {

@@ -18,17 +18,12 @@
 #include "solver/output/field_output.hpp"
 #include "solver/parallel/distribute.hpp"
 #include "solver/parallel/halo_exchange.hpp"
+#include "solver/parallel/mpi_call.hpp"
 #include "solver/physics/gas.hpp"
 #include "solver/steady/flow_setup.hpp"
 
 namespace vft::solver {
 namespace {
-
-int rank_of(MPI_Comm comm) {
-  int r = 0;
-  MPI_Comm_rank(comm, &r);
-  return r;
-}
 
 // Every rank learns whether any rank failed, and the root's (or the first failing rank's)
 // message; InputErrors keep their type so that the CLI reports them as the user's to fix.
@@ -50,7 +45,7 @@ void collectively(MPI_Comm comm, F&& fn) {
   struct {
     int kind;
     int rank;
-  } mine{kind, rank_of(comm)}, first{0, 0};
+  } mine{kind, comm_rank(comm)}, first{0, 0};
   // The lowest failing rank reports: MPI_MAXLOC over kind picks the most serious failure.
   MPI_Allreduce(&mine, &first, 1, MPI_2INT, MPI_MAXLOC, comm);
   if (first.kind == 0) return;
@@ -118,7 +113,7 @@ std::unique_ptr<PreparedCase> prepare_case(const SolverCase& case_in, MPI_Comm c
     }
   }
   p.comm = comm;
-  p.rank = rank_of(comm);
+  p.rank = comm_rank(comm);
   MPI_Comm_size(comm, &p.ranks);
   std::ostream* out = p.rank == 0 ? progress : nullptr;
 

@@ -8,7 +8,7 @@
 namespace vft::solver {
 namespace {
 
-Eigen::Vector3d vec(const Point& p) { return {p[0], p[1], p[2]}; }
+Eigen::Vector3d point_to_eigen(const Point& p) { return {p[0], p[1], p[2]}; }
 
 // Adds the load of one plane triangle with linear gauge pressure (exact):
 //   F = n mean(p),  M = (1/12) (sum p_i r_i + (sum p_i)(sum r_i)) x n,  n the area vector.
@@ -72,7 +72,7 @@ std::vector<MeshLoads> marker_loads(const DualMesh& mesh, std::span<const double
     for (std::size_t f = 0; f < faces.face_count(); ++f) {
       const auto nodes = faces.face(f);
       const auto x = [&](std::size_t k) {
-        return vec(mesh.coordinates[static_cast<std::size_t>(nodes[k])]);
+        return point_to_eigen(mesh.coordinates[static_cast<std::size_t>(nodes[k])]);
       };
       const auto p = [&](std::size_t k) {
         return pressure[static_cast<std::size_t>(nodes[k])] - freestream_pressure;

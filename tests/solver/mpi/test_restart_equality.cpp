@@ -19,8 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path write_case(const fs::path& dir, const std::string& name, int max_iterations,
-                    const std::string& restart_from) {
+fs::path write_restart_case(const fs::path& dir, const std::string& name, int max_iterations,
+                            const std::string& restart_from) {
   const auto path = dir / (name + ".toml");
   std::ofstream out(path);
   out << "[mesh]\nfile = \"" << VFT_SOURCE_DIR << "/data/meshes/naca0012/mesh_NACA0012_inv.su2\"\n"
@@ -47,9 +47,9 @@ TEST(RestartEquality, RestartedRunEqualsUninterruptedRun) {
   if (rank == 0) {
     fs::remove_all(dir);
     fs::create_directories(dir);
-    write_case(dir, "straight", 80, "");
-    write_case(dir, "first-half", 40, "");
-    write_case(dir, "second-half", 80, (dir / "first-half-out" / "checkpoint.h5").string());
+    write_restart_case(dir, "straight", 80, "");
+    write_restart_case(dir, "first-half", 40, "");
+    write_restart_case(dir, "second-half", 80, (dir / "first-half-out" / "checkpoint.h5").string());
   }
   MPI_Barrier(MPI_COMM_WORLD);
 
