@@ -43,13 +43,13 @@ struct ReportCommandOptions {
 // writes them under /history, the angle in rad).
 const char* const kReportLoopColumns[] = {"time", "angle", "CL", "CD", "Cm", "Cl", "Cn"};
 
-json coefficients_json(const db::Coefficients& c) {
+json report_coefficients_json(const db::Coefficients& c) {
   json j = json::object();
   for (const auto& name : db::coefficient_names()) j[name] = db::coefficient(c, name);
   return j;
 }
 
-json row_json(const db::ResultRow& r) {
+json report_row_json(const db::ResultRow& r) {
   json j = {{"case_key", r.case_key},
             {"aircraft", r.aircraft},
             {"configuration", r.configuration},
@@ -62,7 +62,7 @@ json row_json(const db::ResultRow& r) {
             {"ok", r.status == db::RunStatus::ok},
             {"failure_reason", r.failure_reason},
             {"deflections_deg", r.deflections_deg}};
-  if (r.coefficients) j["coefficients"] = coefficients_json(*r.coefficients);
+  if (r.coefficients) j["coefficients"] = report_coefficients_json(*r.coefficients);
   return j;
 }
 
@@ -90,13 +90,14 @@ json database_section(const std::string& db_path) {
   json section = {{"path", db_path}, {"static", json::array()}, {"oscillations", json::array()}};
   db::QueryFilter all;
   all.kind = db::CaseKind::static_case;
-  for (const auto& r : db::query_results(database, all)) section["static"].push_back(row_json(r));
+  for (const auto& r : db::query_results(database, all))
+    section["static"].push_back(report_row_json(r));
 
   db::QueryFilter osc;
   osc.kind = db::CaseKind::forced_oscillation;
   const auto derivatives = db::query_derivatives(database, osc);
   for (const auto& r : db::query_results(database, osc)) {
-    json o = row_json(r);
+    json o = report_row_json(r);
     o["derivatives"] = json::array();
     for (const auto& d : derivatives) {
       if (d.result.run_id != r.run_id) continue;
@@ -128,12 +129,12 @@ json database_section(const std::string& db_path) {
   coupled.kind = db::CaseKind::coupled;
   section["coupled"] = json::array();
   for (const auto& r : db::query_results(database, coupled)) {
-    section["coupled"].push_back(row_json(r));
+    section["coupled"].push_back(report_row_json(r));
   }
   return section;
 }
 
-ControlDeflections controls_of(const std::map<std::string, double>& deflections_deg) {
+ControlDeflections report_controls_of(const std::map<std::string, double>& deflections_deg) {
   ControlDeflections c;
   const auto get = [&](const char* name) {
     const auto it = deflections_deg.find(name);
@@ -166,7 +167,7 @@ json surrogate_section(const std::string& model_path, const json* database) {
     in.alpha_rad = row["alpha_deg"].get<double>() * units::deg;
     in.beta_rad = row["beta_deg"].get<double>() * units::deg;
     in.mach = row["mach"].get<double>();
-    in.controls = controls_of(row["deflections_deg"].get<std::map<std::string, double>>());
+    in.controls = report_controls_of(row["deflections_deg"].get<std::map<std::string, double>>());
     const AeroCoefficients c = model->evaluate(in);
     section["points"].push_back(
         {{"configuration", row["configuration"]},
@@ -180,8 +181,8 @@ json surrogate_section(const std::string& model_path, const json* database) {
   return section;
 }
 
-[[noreturn]] void missing_input(const std::string& path, const std::string& option,
-                                const std::string& what) {
+[[noreturn]] void report_missing_input(const std::string& path, const std::string& option,
+                                       const std::string& what) {
   throw InputError({path, {}, {}, option}, fmt::format("{} not found ({})", what, option));
 }
 
@@ -191,22 +192,22 @@ void run_report_command(const ReportCommandOptions& o) {
         "vft report: nothing to report; give at least one of --db, --surrogate, --screening");
   }
   // Everything given must exist: a typo should stop the report, not leave a section empty.
-  if (!o.db.empty() && !fs::is_regular_file(o.db)) missing_input(o.db, "--db", "database");
+  if (!o.db.empty() && !fs::is_regular_file(o.db)) report_missing_input(o.db, "--db", "database");
   if (!o.surrogate.empty() && !fs::is_regular_file(o.surrogate)) {
-    missing_input(o.surrogate, "--surrogate", "surrogate model file");
+    report_missing_input(o.surrogate, "--surrogate", "surrogate model file");
   }
   if (!o.surrogate_report.empty() && !fs::is_regular_file(o.surrogate_report)) {
-    missing_input(o.surrogate_report, "--surrogate-report", "surrogate report (JSON)");
+    report_missing_input(o.surrogate_report, "--surrogate-report", "surrogate report (JSON)");
   }
   if (!o.coupled.empty() && !fs::is_regular_file(fs::path(o.coupled) / "compare.json")) {
-    missing_input((fs::path(o.coupled) / "compare.json").string(), "--coupled",
-                  "compare.json of `vft compare RUN --spec FILE -o DIR`");
+    report_missing_input((fs::path(o.coupled) / "compare.json").string(), "--coupled",
+                         "compare.json of `vft compare RUN --spec FILE -o DIR`");
   }
   if (!o.screening.empty()) {
-    if (!fs::is_directory(o.screening)) missing_input(o.screening, "--screening", "folder");
+    if (!fs::is_directory(o.screening)) report_missing_input(o.screening, "--screening", "folder");
     if (!fs::is_regular_file(fs::path(o.screening) / "screening.json")) {
-      missing_input((fs::path(o.screening) / "screening.json").string(), "--screening",
-                    "screening.json of `vft screen -o DIR`");
+      report_missing_input((fs::path(o.screening) / "screening.json").string(), "--screening",
+                           "screening.json of `vft screen -o DIR`");
     }
   }
 
