@@ -5,6 +5,7 @@
 // screenshot stays in the build tree (test-output/report/index.png). The check is shown to fail
 // on a broken image and on an empty table.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -62,9 +63,12 @@ void add_oscillation_with_history(const fs::path& db_file) {
 
 class ReportHtml : public ::testing::Test {
  protected:
-  // The inputs and the report are made once for the suite (about 10 s: the fit and the screen).
+  // The inputs and the report are made once per test program (about 8 s: the fit and the
+  // screen). CTest runs each test in its own process, perhaps two at once: each process works in
+  // its own folder; the screenshots go to test-output/report/ (shots_).
   static void SetUpTestSuite() {
-    root_ = fs::path(VFT_BINARY_DIR) / "test-output" / "report";
+    shots_ = fs::path(VFT_BINARY_DIR) / "test-output" / "report";
+    root_ = shots_ / ("run." + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
     db_ = root_ / "aero.db";
@@ -82,11 +86,16 @@ class ReportHtml : public ::testing::Test {
     report_run_ = db::test::run_vft({"report", "--db", db_.string(), "--surrogate", model_.string(),
                                      "--screening", screening_.string(), "-o", report_.string()});
   }
-  static fs::path root_, db_, model_, screening_, report_;
+  // The screenshots stay; the inputs and reports of this process go.
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+  static fs::path shots_, root_, db_, model_, screening_, report_;
   static db::test::ProcessResult fit_, screen_, report_run_;
 };
-fs::path ReportHtml::root_, ReportHtml::db_, ReportHtml::model_, ReportHtml::screening_,
-    ReportHtml::report_;
+fs::path ReportHtml::shots_, ReportHtml::root_, ReportHtml::db_, ReportHtml::model_,
+    ReportHtml::screening_, ReportHtml::report_;
 db::test::ProcessResult ReportHtml::fit_, ReportHtml::screen_, ReportHtml::report_run_;
 
 TEST_F(ReportHtml, EveryImageLoadsAndEveryTableHasRows) {
@@ -109,13 +118,13 @@ TEST_F(ReportHtml, EveryImageLoadsAndEveryTableHasRows) {
     EXPECT_TRUE(fs::exists(report_ / png)) << png;
   }
 
-  const PageCheck c = check_page_in_chromium(index, root_ / "index.png");
+  const PageCheck c = check_page_in_chromium(index, shots_ / "index.png");
   ASSERT_TRUE(c.ran) << "Chromium did not run the page check:\n" << c.output;
   EXPECT_GE(c.images, 7);
   EXPECT_EQ(c.broken_images, 0) << c.problems;
   EXPECT_GE(c.tables, 5);
   EXPECT_EQ(c.empty_tables, 0) << c.problems;
-  EXPECT_GT(fs::file_size(root_ / "index.png"), 10'000u) << "the screenshot is kept beside";
+  EXPECT_GT(fs::file_size(shots_ / "index.png"), 10'000u) << "the screenshot is kept";
 }
 
 // The check itself can fail: a copy of the report with one image overwritten by bytes that are
@@ -132,7 +141,7 @@ TEST_F(ReportHtml, CheckFailsOnABrokenImageAndAnEmptyTable) {
   html.erase(body + 7, html.find("</tbody>", body) - (body + 7));
   std::ofstream(broken / "index.html", std::ios::trunc) << html;
 
-  const PageCheck c = check_page_in_chromium(broken / "index.html", root_ / "broken.png");
+  const PageCheck c = check_page_in_chromium(broken / "index.html", shots_ / "broken.png");
   ASSERT_TRUE(c.ran) << c.output;
   EXPECT_EQ(c.broken_images, 1) << c.problems;
   EXPECT_NE(c.problems.find("loop_1.png"), std::string::npos) << c.problems;
