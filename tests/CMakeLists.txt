@@ -258,10 +258,11 @@ if(TARGET vft_surrogate_cli_tests)
   add_dependencies(vft_surrogate_cli_tests vft)
   target_compile_definitions(vft_surrogate_cli_tests PRIVATE VFT_EXECUTABLE="$<TARGET_FILE:vft>")
 endif()
-# `vft report` end to end, the page opened in headless Chromium (tests/report; label report,
-# integration: left out of the sanitizer stage, like the other suites that drive the executable).
+# `vft report` end to end, the page opened in headless Chromium (tests/report; label report, one
+# label: vft_add_gtest passes LABELS to gtest_discover_tests, where a second would be read as a
+# property name; not unit, so the sanitizer stage leaves it out).
 file(GLOB REPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
-vft_add_gtest(vft_report_tests LABELS report integration SOURCES ${REPORT_TEST_SOURCES}
+vft_add_gtest(vft_report_tests LABELS report SOURCES ${REPORT_TEST_SOURCES}
   LIBS vft_db vft_flightsim)
 if(TARGET vft_report_tests)
   add_dependencies(vft_report_tests vft)
