@@ -214,6 +214,13 @@ endforeach()
 # The module boundaries of DESIGN.md hold on every #include.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layering)
 set_tests_properties(layering PROPERTIES LABELS unit)
+# No name is defined file-locally in two files of one unity target (such files compile until a
+# new file regroups the batches); the check itself is shown to fail on a clash.
+add_test(NAME unity_names COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-unity-names
+  ${PROJECT_SOURCE_DIR})
+add_test(NAME unity_names_selftest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/support/check_unity_names_selftest.sh)
+set_tests_properties(unity_names unity_names_selftest PROPERTIES LABELS unit)
 
 # surrogate: B-spline models, fit, model file, export (tests/surrogate/*.cpp, unit) and the
 # known-data acceptance and the flown maneuvers on the F-16 tables (tests/surrogate/validation).
