@@ -107,11 +107,14 @@ std::string jsbsim_aerodynamics(const SurrogateAeroModel& m, const JsbsimExportO
     for (std::size_t t = 0; t < model.terms().size(); ++t) {
       const Term& term = model.terms()[t];
       if (term.coefficient != c) continue;
-      std::string what = std::string(coefficient_name(c));
-      if (term.multiplier) what += " per " + file_name(*term.multiplier) + " (SI)";
-      what += " of";
-      for (int a : term.axes)
-        what += " " + file_name(model.axes()[static_cast<std::size_t>(a)].variable);
+      // Built with fmt: GCC 12 at -O3 reports a false -Wrestrict in std::string's append here
+      // (GCC bug 105329), which fails the Release (benchmark) build under -Werror.
+      std::string what = fmt::format(
+          "{}{} of", coefficient_name(c),
+          term.multiplier ? fmt::format(" per {} (SI)", file_name(*term.multiplier)) : "");
+      for (int a : term.axes) {
+        what += fmt::format(" {}", file_name(model.axes()[static_cast<std::size_t>(a)].variable));
+      }
       out << "    <function name=\"aero/vft/" << coefficient_name(c) << "_term" << t << "\">\n"
           << "      <description>" << db::xml_escape(what) << "</description>\n"
           << "      <product>\n"
