@@ -47,8 +47,15 @@ CoupledRunSpec read_coupled_run_file(const std::filesystem::path& path) {
   }
   if (const auto c = root.optional_table("controller")) {
     s.controller_library = c->string("library");
-    const std::filesystem::path lib(s.controller_library);
-    if (lib.is_relative()) s.controller_library = (path.parent_path() / lib).string();
+    std::filesystem::path lib(s.controller_library);
+    // Relative to this file, made absolute: dlopen searches the system's library paths, not the
+    // working directory, for a bare file name.
+    if (lib.is_relative()) lib = std::filesystem::absolute(path).parent_path() / lib;
+    if (!std::filesystem::is_regular_file(lib)) {
+      throw c->error("library", "expected a controller shared library, found no file " +
+                                    lib.lexically_normal().string());
+    }
+    s.controller_library = lib.lexically_normal().string();
     s.controller_options = c->string_or("options", "");
   }
   doc.reject_unknown_keys();

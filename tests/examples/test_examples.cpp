@@ -30,7 +30,7 @@ struct ExampleOutput {
 struct ExampleRow {
   std::string name;                   // test name
   std::vector<std::string> examples;  // files under examples/ this row runs
-  // Shell commands run in the scratch root; {vft} is the executable.
+  // Shell commands run in the scratch root; {vft}, where it stands, is the executable.
   std::vector<std::string> commands;
   std::vector<ExampleOutput> outputs;
   std::string expect_text;  // printed by the commands (empty: not checked)
@@ -68,16 +68,38 @@ const std::vector<ExampleRow>& example_rows() {
        {},
        "#SBATCH"},
       {"SolveFighterCoarseFewIterations",
-       {"solver/fighter_coarse_m06.toml"},
+       {"solver/fighter_coarse_m06.toml", "coupled/pitch_doublet.toml"},
        // The mesh its header says to make first (coarse, clean), then 3 solver iterations: the
        // case reads, every marker has its boundary, the coefficients come out (convergence is
-       // the fighter verification suite's business).
+       // the fighter verification suite's business). Then the coupled pitch doublet on that
+       // mesh, cut to 2 steps of 3 inner iterations (its 3 s are minutes of CFD), and vft
+       // compare of it against the fast simulation: the whole coupled path, 6 s.
        {"{vft} mesh examples/aircraft/generic_fighter.toml --config clean --level coarse -o "
         "demo-output/fighter/fighter_clean_coarse.msh",
-        "{vft} solve examples/solver/fighter_coarse_m06.toml --max-iterations 3"},
+        "{vft} solve examples/solver/fighter_coarse_m06.toml --max-iterations 3",
+        "sed -i 's/^duration_s = 3.0/duration_s = 0.02/; s/^max_inner_iterations = 30/"
+        "max_inner_iterations = 3/' examples/coupled/pitch_doublet.toml",
+        "{vft} solve examples/solver/fighter_coarse_m06.toml --coupled "
+        "examples/coupled/pitch_doublet.toml --max-iterations 3 --quiet",
+        "{vft} compare demo-output/fighter/solve_coarse_m06 --spec "
+        "examples/coupled/pitch_doublet.toml"},
        {{"demo-output/fighter/fighter_clean_coarse.su2", 100000},
-        {"demo-output/fighter/solve_coarse_m06/result.json", 200}},
+        {"demo-output/fighter/solve_coarse_m06/result.json", 200},
+        {"demo-output/fighter/solve_coarse_m06/coupled.h5", 4096},
+        {"demo-output/fighter/solve_coarse_m06/compare.csv", 200}},
        "CL"},
+      {"CoupledHoldControllerLibraryFlies",
+       {"coupled/hold_controller.c"},
+       // Built as its header says, named by a coupled-run file ([controller] library, relative
+       // to the file), and flown for 2 steps on the NACA 0012 case through the C ABI.
+       {"cc -shared -fPIC -I'" VFT_SOURCE_DIR "' examples/coupled/hold_controller.c -o "
+        "libhold_controller.so",
+        "printf '[controller]\\nlibrary = \"libhold_controller.so\"\\n[coupling]\\n"
+        "duration_s = 0.02\\ntime_step_s = 0.01\\nmax_inner_iterations = 5\\n' > hold.toml",
+        "{vft} solve examples/solver/naca0012_m080.toml --coupled hold.toml --max-iterations 20 "
+        "--quiet"},
+       {{"demo-output/naca0012_m080/coupled.h5", 4096}},
+       "coupled run: 2 steps"},
       {"CoupledCampaignPlans",
        {"coupled/campaign_naca_doublet.toml"},
        // Planned only: its one coupled case is 73 s of CFD (make demo's stage 9 runs it).
@@ -112,12 +134,7 @@ const std::vector<std::pair<std::string, std::string>>& covered_elsewhere() {
 // Files no test runs yet, with why: listed, so that the gap is visible here and in the test's
 // output, instead of hidden (issue 12's coupled examples arrived without a test of their own).
 const std::vector<std::pair<std::string, std::string>>& not_yet_run() {
-  static const std::vector<std::pair<std::string, std::string>> files = {
-      {"coupled/pitch_doublet.toml",
-       "the fighter's coarse coupled run (docs/coupled.md): minutes of 3-D CFD, no test yet"},
-      {"coupled/hold_controller.c",
-       "a user controller for the C ABI (docs/coupled.md); built and loaded by no test yet"},
-  };
+  static const std::vector<std::pair<std::string, std::string>> files = {};
   return files;
 }
 
@@ -133,8 +150,9 @@ TEST_P(ExampleRun, ExitsZeroWithItsOutputs) {
   fs::create_directory_symlink(fs::path(VFT_SOURCE_DIR) / "data", root / "data");
   std::string printed;
   for (std::string cmd : row.commands) {
-    const auto at = cmd.find("{vft}");
-    cmd.replace(at, 5, std::string("'") + VFT_EXECUTABLE + "'");
+    if (const auto at = cmd.find("{vft}"); at != std::string::npos) {
+      cmd.replace(at, 5, std::string("'") + VFT_EXECUTABLE + "'");
+    }
     const auto r = testing::run_command("cd '" + root.string() + "' && " + cmd + " 2>&1");
     ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.output;
     printed += r.output;

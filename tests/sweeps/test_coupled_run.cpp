@@ -170,6 +170,7 @@ std::filesystem::path write_run_file(const std::string& name, const std::string&
 }
 
 TEST(CoupledRunFile, ReadsItsKeysAndRejectsUnknownOnes) {
+  write_run_file("libx.so", "");  // the library must exist; its contents matter only to dlopen
   const auto spec = read_coupled_run_file(
       write_run_file("good.toml",
                      "[flight]\nmach = 0.6\naltitude_m = 2000.0\nmaneuver = \"pitch_doublet\"\n"
@@ -186,7 +187,18 @@ TEST(CoupledRunFile, ReadsItsKeysAndRejectsUnknownOnes) {
   ASSERT_TRUE(spec.cg_mesh_m.has_value());
   EXPECT_DOUBLE_EQ((*spec.cg_mesh_m)[2], 0.5);
   EXPECT_EQ(std::filesystem::path(spec.controller_library),
-            coupled_run_dir("files") / "libx.so");  // relative to the file
+            std::filesystem::absolute(coupled_run_dir("files") / "libx.so")
+                .lexically_normal());  // relative to the file, made absolute for dlopen
+  try {
+    (void)read_coupled_run_file(
+        write_run_file("nolib.toml", "[controller]\nlibrary = \"libmissing.so\"\n"));
+    FAIL() << "a missing controller library was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("nolib.toml:2"), std::string::npos) << m;
+    EXPECT_NE(m.find("library"), std::string::npos) << m;
+    EXPECT_NE(m.find("libmissing.so"), std::string::npos) << m;
+  }
   EXPECT_EQ(spec.controller_options, "a b");
   try {
     (void)read_coupled_run_file(
