@@ -151,14 +151,16 @@ file(GLOB SOLVER_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 vft_add_mpi_gtest(vft_solver_mpi_tests RANKS 1 2 SOURCES ${SOLVER_MPI_TEST_SOURCES}
   LIBS vft_solver)
 # solver/coupling: the external-control interface, its time loop and checkpoint, a user
-# controller in C built here as a shared library and loaded through the C ABI (unit, seconds).
+# controller in C built here as a shared library and loaded through the C ABI.
 add_library(vft_test_pitch_controller MODULE
   ${CMAKE_CURRENT_SOURCE_DIR}/solver/coupling/controller/pitch_controller.c)
 target_include_directories(vft_test_pitch_controller PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(vft_test_pitch_controller PRIVATE m)
 file(GLOB SOLVER_COUPLING_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/solver/coupling/*.cpp)
-vft_add_gtest(vft_solver_coupling_tests LABELS unit
+# Label verification: 3.4 s at -O2, but one test alone ran 270 s in the sanitizer stage's -O0
+# ASan build (the steady start of each run), which kept CI past its 30 minutes.
+vft_add_gtest(vft_solver_coupling_tests LABELS verification
   SOURCES ${SOLVER_COUPLING_TEST_SOURCES} ${MPI_TEST_MAIN} LIBS vft_solver)
 if(TARGET vft_solver_coupling_tests)
   add_dependencies(vft_solver_coupling_tests vft_test_pitch_controller)
@@ -238,6 +240,13 @@ vft_add_gtest(vft_surrogate_validation_tests LABELS validation
 file(GLOB SWEEPS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/*.cpp)
 vft_add_gtest(vft_sweeps_tests LABELS unit SOURCES ${SWEEPS_TEST_SOURCES} ${MPI_TEST_MAIN}
   LIBS vft_sweeps)
+# The coupled flights (flightsim flying on CFD loads, restart, predictor-corrector) and the
+# coupled-run file: seconds at -O2 but minutes each in the sanitizer stage's -O0 build, so they
+# are verification, out of that stage.
+file(GLOB SWEEPS_VERIFICATION_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/verification/*.cpp)
+vft_add_gtest(vft_sweeps_verification_tests LABELS verification
+  SOURCES ${SWEEPS_VERIFICATION_SOURCES} ${MPI_TEST_MAIN} LIBS vft_sweeps)
 file(GLOB SWEEPS_VALIDATION_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/validation/*.cpp)
 vft_add_gtest(vft_sweeps_validation_tests LABELS validation
