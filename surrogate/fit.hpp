@@ -156,6 +156,13 @@ ErrorStats measure_errors(const AeroModel& model, const std::vector<StaticPoint>
 ErrorStats cross_validate(const ModelSpec& spec, const Dataset& data, const FitOptions& options,
                           int folds, std::vector<double>* per_point_abs_error = nullptr);
 
+// The distinct values of `v` (1e-9 relative), sorted.
+std::vector<double> distinct_values(std::vector<double> v);
+
+// automatic_spec's knots of one variable without given knots: its distinct values (mirrored
+// about 0 when `mirror`) when at most 25, else 12 evenly spaced over their range.
+std::vector<double> default_knots(const std::vector<double>& values, bool mirror);
+
 // The structure `vft surrogate fit` builds from the data: one static term per coefficient over
 // the inputs that vary among alpha, beta, Mach and the first varying deflection (at most four),
 // and a rate term S(alpha[, Mach]) per coefficient and rate that has derivative points. Knots

@@ -8,9 +8,7 @@
 
 namespace vft::surrogate {
 
-namespace {
-
-std::vector<double> distinct(std::vector<double> v) {
+std::vector<double> distinct_values(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   std::vector<double> out;
   for (double x : v) {
@@ -24,14 +22,12 @@ std::vector<double> default_knots(const std::vector<double>& values, bool mirror
   if (mirror) {
     for (double x : values) v.push_back(-x);
   }
-  v = distinct(v);
+  v = distinct_values(v);
   if (v.size() <= 25) return v;
   std::vector<double> k;
   for (int i = 0; i < 12; ++i) k.push_back(v.front() + (v.back() - v.front()) * i / 11.0);
   return k;
 }
-
-}  // namespace
 
 ModelSpec automatic_spec(const Dataset& data,
                          const std::map<AeroVariable, std::vector<double>>& knots,
@@ -49,7 +45,7 @@ ModelSpec automatic_spec(const Dataset& data,
   }
   std::vector<AeroVariable> varying;
   for (const auto& [v, xs] : values) {
-    if (distinct(xs).size() > 1) {
+    if (distinct_values(xs).size() > 1) {
       varying.push_back(v);
     }
   }
@@ -86,7 +82,7 @@ ModelSpec automatic_spec(const Dataset& data,
     mach_values.push_back(d.input.mach);
   }
   if (!rates.empty()) {
-    const bool with_mach = distinct(mach_values).size() > 1;
+    const bool with_mach = distinct_values(mach_values).size() > 1;
     std::vector<AeroVariable> vars = {AeroVariable::alpha};
     if (with_mach) vars.push_back(AeroVariable::mach);
     // The rate terms share the static axes where they exist.

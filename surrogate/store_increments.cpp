@@ -10,28 +10,11 @@
 #include <stdexcept>
 
 #include "surrogate/database_source.hpp"
+#include "surrogate/fit.hpp"
 
 namespace vft::surrogate {
 
 namespace {
-
-// Distinct values (1e-9 relative), sorted.
-std::vector<double> increment_distinct(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  std::vector<double> out;
-  for (double x : v) {
-    if (out.empty() || x - out.back() > 1e-9 * std::max(1.0, std::fabs(x))) out.push_back(x);
-  }
-  return out;
-}
-
-// As automatic_spec's knots: the distinct values when at most 25, else 12 evenly spaced.
-std::vector<double> increment_knots(std::vector<double> v) {
-  if (v.size() <= 25) return v;
-  std::vector<double> k;
-  for (int i = 0; i < 12; ++i) k.push_back(v.front() + (v.back() - v.front()) * i / 11.0);
-  return k;
-}
 
 // The inputs clamped into the model's validity box, so that evaluating the clean model where a
 // store configuration has data beyond it neither warns nor throws.
@@ -205,7 +188,7 @@ ModelSpec increment_spec(const Dataset& data, bool symmetric_configuration) {
         values[v].push_back(-p.input.beta_rad);
     }
   }
-  for (auto& [v, xs] : values) xs = increment_distinct(xs);
+  for (auto& [v, xs] : values) xs = distinct_values(xs);
   if (values[AeroVariable::alpha].size() < 2) {
     throw std::invalid_argument(
         "store increment: alpha takes fewer than two values in the configuration's data");
@@ -226,7 +209,7 @@ ModelSpec increment_spec(const Dataset& data, bool symmetric_configuration) {
                     file_name(deflections[0]), file_name(deflections[1])));
   }
   if (vars.size() > static_cast<std::size_t>(SurrogateModel::kMaxTermAxes)) vars.resize(4);
-  for (AeroVariable v : vars) s.axes.push_back({v, increment_knots(values[v])});
+  for (AeroVariable v : vars) s.axes.push_back({v, default_knots(values[v], false)});
   for (int c = 0; c < kCoefficientCount; ++c) s.terms.push_back({c, vars, std::nullopt});
   std::set<std::pair<int, AeroVariable>> rates;
   std::vector<double> alphas, machs;
@@ -236,8 +219,8 @@ ModelSpec increment_spec(const Dataset& data, bool symmetric_configuration) {
     machs.push_back(d.input.mach);
   }
   if (!rates.empty()) {
-    alphas = increment_distinct(alphas);
-    machs = increment_distinct(machs);
+    alphas = distinct_values(alphas);
+    machs = distinct_values(machs);
     // reserve, then push_back: GCC 12 warns (-Warray-bounds, falsely) on push_back after an
     // initializer list of one element.
     std::vector<AeroVariable> rv;
@@ -246,7 +229,7 @@ ModelSpec increment_spec(const Dataset& data, bool symmetric_configuration) {
     if (machs.size() >= 3) {
       rv.push_back(AeroVariable::mach);
       if (std::find(vars.begin(), vars.end(), AeroVariable::mach) == vars.end()) {
-        s.axes.push_back({AeroVariable::mach, increment_knots(machs)});
+        s.axes.push_back({AeroVariable::mach, default_knots(machs, false)});
       }
     }
     if (alphas.size() < 2) {
