@@ -76,12 +76,12 @@ void run_coupled_case(const SolveOptions& o, const solver::SolverCase& c, int ra
   if (!o.shard.empty()) write_coupled_shard(o.shard, c, spec, r, started_at);
   std::cout << fmt::format(
       "coupled run: {} steps ({} this run), {} inner iterations, wall {:.1f} s on {} rank(s); "
-      "control deflections {}\nhistories: {}\n",
+      "{}\nhistories: {}\n",
       r.steps, r.steps_this_run, r.inner_iterations, r.wall_s, r.ranks,
       !spec.controller_library.empty()
-          ? "of the library controller not applied to the flow (no surfaces mapped)"
-      : spec.control_increments ? "applied as the fast model's increments (not in the CFD flow)"
-                                : "recorded only (not applied to the flow)",
+          ? "control deflections of the library controller not applied to the flow (no surfaces "
+            "mapped)"
+          : r.control_note,
       r.outputs.empty() ? std::string("-") : r.outputs.front().string());
 }
 

@@ -10,6 +10,7 @@ add_library(vft_sweeps STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/coupled_flight.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/coupled_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/coupled_run_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/coupled_controls.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/coupled_compare.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cfd_trim.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cfd_trim_point.cpp

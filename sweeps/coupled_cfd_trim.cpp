@@ -64,13 +64,16 @@ CoupledCfdTrim coupled_cfd_trim(const flightsim::AircraftModel& fast,
   // model's control increment).
   problem.cfd = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
     const auto y0 = fast.outputs(last.state, flightsim::SurfaceCommands{});
-    const auto solution =
-        point.solve(x[0] * 180.0 / std::numbers::pi, y0.beta_rad * 180.0 / std::numbers::pi);
+    const auto deflections =
+        surface_deflections(control_deflections_of(last.state.surfaces), spec.surfaces);
+    const auto solution = point.solve(x[0] * 180.0 / std::numbers::pi,
+                                      y0.beta_rad * 180.0 / std::numbers::pi, deflections);
     const auto& v = point.prepared().freestream.velocity;
     flight.freestream_dynamic_pressure_Pa =
         0.5 * point.prepared().freestream.rho * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     auto aero = std::make_shared<CoupledAero>(fast.parts().aero, at_cg, spec.control_increments,
                                               ControlDeflections{});
+    aero->set_controls_in_flow(spec.in_flow);
     aero->hold(cfd_coefficients_about_cg(solution.total, solver::RigidPose{}, flight, at_cg));
     flightsim::AircraftParts parts = fast.parts();
     parts.aero = aero;

@@ -4,8 +4,10 @@
 // model-corrected Newton iteration. Unknowns: the trim's alpha, elevator and throttle (its full
 // wings-level trim: NLopt on the model plus an offset); balance coefficients: CX, CZ and Cm
 // about the cg in body axes, those the coupled 6-DoF flies (CoupledAero: the CFD's, plus the
-// model's control increment when control_increments is on, since the flow does not see the
-// flightsim run's deflections). Converged when the unbalanced force is below
+// model's control increment, when control_increments is on, for the controls the flow does not
+// see). The trim's deflections of the transpiration surfaces (`surfaces`, the run's) are in each
+// CFD solution, so where the elevator transpires its CFD effectiveness is in the trim (the
+// Jacobian stays the model's). Converged when the unbalanced force is below
 // force_tolerance of the weight along body x and z (so lift = weight and thrust = drag to that
 // fraction) and the unbalanced Cm below cm_tolerance. The FLCS is initialized at the last trim
 // (flightsim::trimmed_start on the corrected model) and the CFD solution there is the coupled
@@ -27,6 +29,9 @@ struct CoupledCfdTrimSpec {
   double force_tolerance = 2e-3;   // of the weight, along body x and z
   double cm_tolerance = 2e-4;      // Cm about the cg
   bool control_increments = true;  // as the coupled run flies
+  // The run's transpiration surfaces and the controls they put in the flow (empty: none).
+  std::vector<solver::ControlSurface> surfaces;
+  ControlsInFlow in_flow;
 };
 
 struct CoupledCfdTrim {

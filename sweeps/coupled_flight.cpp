@@ -42,6 +42,15 @@ class SavedNumbers {
 
 }  // namespace
 
+ControlDeflections control_deflections_of(const flightsim::SurfacePositions& s) {
+  ControlDeflections d;
+  d.elevator_rad = s.elevator_rad;
+  d.aileron_rad = s.aileron_rad;
+  d.rudder_rad = s.rudder_rad;
+  d.leading_edge_flap_rad = s.leading_edge_flap_rad;
+  return d;
+}
+
 CoupledAero::CoupledAero(std::shared_ptr<const AeroModel> fast, ReferenceGeometry reference,
                          bool control_increments, ControlDeflections mesh_deflections)
     : fast_(std::move(fast)),
@@ -58,8 +67,9 @@ AeroCoefficients CoupledAero::evaluate(const AeroInput& in) const {
   AeroCoefficients c = held_;
   c.reference = reference_;
   if (!increments_) return c;
+  // The flow already holds the transpired controls' deflections: the increment is of the rest.
   AeroInput at_mesh = in;
-  at_mesh.controls = mesh_;
+  at_mesh.controls = flow_deflections(in.controls, in_flow_, mesh_);
   const auto point = reference_.moment_reference_m;
   const AeroCoefficients a = fast_about(*fast_, in, point);
   const AeroCoefficients z = fast_about(*fast_, at_mesh, point);
@@ -101,6 +111,7 @@ std::vector<std::string> CoupledFlightController::history_columns() {
     columns.emplace_back(c);
   }
   columns.emplace_back("control_increments");
+  columns.emplace_back("control_transpiration");
   return columns;
 }
 
@@ -203,7 +214,8 @@ void CoupledFlightController::record(double t) {
                    cfd.Cl,
                    cfd.Cm,
                    cfd.Cn,
-                   aero_->control_increments() ? 1.0 : 0.0});
+                   aero_->control_increments() ? 1.0 : 0.0,
+                   spec_.surfaces.empty() ? 0.0 : 1.0});
 }
 
 CoupledFlightController::Dynamic CoupledFlightController::snapshot() const {
@@ -235,6 +247,8 @@ solver::ControllerOutput CoupledFlightController::fly_to(double t_end) {
   const double period = 1.0 / flcs_.sample_rate_hz();
   const double eps = 1e-9 * h_max;
   const flightsim::SurfacePositions before = x_.surfaces;
+  // The positions the aerodynamics uses (ideal actuators: the limited commands), at t^n.
+  const flightsim::SurfacePositions effective_before = aircraft_.outputs(x_, u_).surfaces;
   const double t_start = t_;
   while (true) {
     const double next_sample = static_cast<double>(samples_) * period;
@@ -270,6 +284,14 @@ solver::ControllerOutput CoupledFlightController::fly_to(double t_end) {
   surface("aileron", x_.surfaces.aileron_rad, before.aileron_rad);
   surface("rudder", x_.surfaces.rudder_rad, before.rudder_rad);
   surface("leading_edge_flap", x_.surfaces.leading_edge_flap_rad, before.leading_edge_flap_rad);
+  // Each transpiration surface by its own name: its deflection at t^(n+1) and the mean rate over
+  // the step (the loop sets both before the CFD step to t^(n+1)).
+  if (!spec_.surfaces.empty()) {
+    const auto now = surface_deflections(control_deflections_of(aircraft_.outputs(x_, u_).surfaces),
+                                         spec_.surfaces);
+    const auto was = surface_deflections(control_deflections_of(effective_before), spec_.surfaces);
+    for (const auto& [name, d] : now) surface(name.c_str(), d, was.at(name));
+  }
   return out;
 }
 

@@ -20,12 +20,15 @@
 // scale-free, so a mesh of another scale still gives a consistent set, but the rates' time
 // scale (q c / 2V) is the aircraft's only when the mesh is the aircraft at full scale.
 //
-// Control surfaces. The flightsim run does not yet map its generalized deflections to the mesh's
-// transpiration surfaces (the time loop can apply them: CoupledLoopSpec::surfaces), so here the
-// deflections are NOT in the CFD flow. With control_increments (the default) the fast aero
-// model's increment C(x, delta) - C(x, delta_mesh) is added to the CFD coefficients, so the
-// FLCS can fly the aircraft; without it the surfaces are recorded but act on nothing. Either way
-// the histories say which (column "control_increments").
+// Control surfaces. The controller emits flightsim's generalized deflections (elevator,
+// aileron, rudder, leading_edge_flap) and, for the transpiration surfaces of the spec
+// (CoupledFlightSpec::surfaces, sweeps/coupled_surfaces.hpp), each surface's own deflection and
+// rate by its name, which the time loop puts in the flow. For the controls the flow does not see
+// (none transpire, e.g. a stand-in mesh without control-surface markers) CoupledAero adds the
+// fast aero model's increment C(x, delta) - C(x, delta_flow) when control_increments is on
+// (delta_flow: delta for the controls in the flow, the mesh's own, 0, for the others), so there
+// is no double counting; without increments those controls are recorded but act on nothing. The
+// histories say which (columns "control_increments" and "control_transpiration").
 #include <memory>
 #include <span>
 #include <string>
@@ -38,6 +41,7 @@
 #include "flightsim/vehicle/aircraft_model.hpp"
 #include "solver/case/case_file.hpp"
 #include "solver/coupling/external_controller.hpp"
+#include "sweeps/coupled_surfaces.hpp"
 
 namespace vft::sweeps {
 
@@ -50,6 +54,9 @@ class CoupledAero final : public AeroModel {
   CoupledAero(std::shared_ptr<const AeroModel> fast, ReferenceGeometry reference,
               bool control_increments, ControlDeflections mesh_deflections);
   void hold(const AeroCoefficients& cfd_about_cg) { held_ = cfd_about_cg; }
+  // The controls the CFD flow sees by transpiration: no increment for them.
+  void set_controls_in_flow(const ControlsInFlow& in_flow) noexcept { in_flow_ = in_flow; }
+  [[nodiscard]] const ControlsInFlow& controls_in_flow() const noexcept { return in_flow_; }
   [[nodiscard]] const AeroCoefficients& held() const noexcept { return held_; }
   [[nodiscard]] bool control_increments() const noexcept { return increments_; }
 
@@ -62,6 +69,7 @@ class CoupledAero final : public AeroModel {
   ReferenceGeometry reference_;
   bool increments_;
   ControlDeflections mesh_;
+  ControlsInFlow in_flow_;
   AeroCoefficients held_;
 };
 
@@ -72,7 +80,13 @@ struct CoupledFlightSpec {
   ReferenceGeometry case_reference;  // S, b, c of the case's coefficients
   double freestream_dynamic_pressure_Pa = 0;
   double integration_step_s = 1.0 / 200.0;  // the 6-DoF's RK4 step within a coupling step
+  // The transpiration surfaces whose own deflections (surface_deflections) and rates the
+  // controller emits by name; empty: only the generalized ones (recorded by the loop).
+  std::vector<solver::ControlSurface> surfaces;
 };
+
+// flightsim's surface positions as the aero model's deflections (no trailing-edge flap).
+[[nodiscard]] ControlDeflections control_deflections_of(const flightsim::SurfacePositions& s);
 
 // The CFD coefficients (body axes of the posed mesh, about the cg, the case's reference) of the
 // total loads of a mesh at `pose` (mesh axes, about the posed moment reference); `reference` is
@@ -107,7 +121,8 @@ class CoupledFlightController final : public solver::ExternalController {
   // The CFD coefficients (body axes, about the cg, case reference) of a controller input.
   [[nodiscard]] AeroCoefficients cfd_coefficients(const solver::ControllerInput& in) const;
   // One row per coupling instant: flightsim's recorded columns (flightsim::Simulator), then
-  // CFD_CX..CFD_Cn (the CFD part alone) and control_increments (1 or 0).
+  // CFD_CX..CFD_Cn (the CFD part alone), control_increments (1: the fast model's increments on
+  // for the controls not in the flow) and control_transpiration (1: some surface transpires).
   [[nodiscard]] const flightsim::TimeHistory& history() const noexcept { return history_; }
   [[nodiscard]] static std::vector<std::string> history_columns();
   [[nodiscard]] const flightsim::AircraftState& state() const noexcept { return x_; }

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/aircraft_file.hpp"
 #include "core/atmosphere.hpp"
 #include "core/error.hpp"
 #include "flightsim/f16_models.hpp"
@@ -21,6 +22,7 @@
 #include "solver/steady/run_case.hpp"
 #include "sweeps/cfd_trim_point.hpp"
 #include "sweeps/coupled_cfd_trim.hpp"
+#include "sweeps/coupled_controls.hpp"
 #include "sweeps/coupled_flight.hpp"
 
 namespace vft::sweeps {
@@ -164,10 +166,30 @@ CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCas
   c.flow.mach = spec.mach;
   c.flow.pressure_Pa = air.pressure_Pa;
   c.flow.temperature_K = air.temperature_K;
-  CfdTrimPoint point(c, comm, {}, progress);
+  // How the deflections act: transpiration on the aircraft's surfaces that the mesh has, or the
+  // fast model's increments (sweeps/coupled_controls.hpp).
+  std::vector<ControlSurface> aircraft_surfaces = spec.surfaces;
+  std::string aircraft_name = "the run's control surfaces";
+  if (!spec.aircraft_file.empty()) {
+    const AircraftDefinition a = read_aircraft_file(spec.aircraft_file);
+    aircraft_name = spec.aircraft_file.string();
+    if (a.geometry) {
+      try {
+        aircraft_surfaces = aircraft_control_surfaces(a);
+      } catch (const std::invalid_argument& e) {
+        throw coupled_error(case_in, "flight.aircraft", e.what());
+      }
+    }
+  }
+  const SourceLocation where{spec.source.empty() ? case_in.source.string() : spec.source.string(),
+                             std::nullopt, std::nullopt, "coupling.control_surfaces"};
+  const CoupledControls controls = choose_coupled_controls(
+      spec.control_mode, spec.control_increments, aircraft_surfaces, aircraft_name, c, where);
+  CfdTrimPoint point(c, comm, controls.surfaces, progress);
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   std::ostream* out = rank == 0 ? progress : nullptr;
+  if (out) *out << controls.note << "\n";
   CoupledFlightSpec fs;
   fs.mesh_axes = c.mesh_axes;
   fs.moment_reference_mesh_m = c.reference.moment_reference_m;
@@ -176,9 +198,13 @@ CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCas
                                 : c.reference.moment_reference_m;
   fs.case_reference = c.reference;
   fs.integration_step_s = spec.integration_step_s;
+  fs.surfaces = controls.surfaces;
   const auto trim_file = c.output.directory / "cfd_trim.csv";
 
   CoupledRunResult r;
+  r.control_mode = controls.mode;
+  for (const auto& s : controls.surfaces) r.transpired_surfaces.push_back(s.name);
+  r.control_note = controls.note;
   flightsim::TrimmedStart trimmed;
   const auto steady_start = std::chrono::steady_clock::now();
   if (spec.cfd_trim && !spec.restart) {
@@ -187,6 +213,8 @@ CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCas
     ts.force_tolerance = spec.cfd_trim_force_tolerance;
     ts.cm_tolerance = spec.cfd_trim_cm_tolerance;
     ts.control_increments = spec.control_increments;
+    ts.surfaces = controls.surfaces;
+    ts.in_flow = controls.in_flow;
     const auto ct = coupled_cfd_trim(*fast, *flcs, target, point, fs, ts, out);
     trimmed = ct.start;
     r.cfd_trim_solutions = static_cast<int>(ct.iteration.steps.size());
@@ -211,11 +239,15 @@ CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCas
   const flightsim::AircraftOutputs y0 = fast->outputs(trimmed.state, flightsim::SurfaceCommands{});
   c.flow.alpha_deg = y0.alpha_rad * 180.0 / std::numbers::pi;
   c.flow.beta_deg = y0.beta_rad * 180.0 / std::numbers::pi;
+  // The trim's deflections of the transpiration surfaces (the flow of the steady start has them;
+  // a restart's first step sets them again from the controller's restored state).
+  const auto trim_deflections =
+      surface_deflections(control_deflections_of(trimmed.state.surfaces), controls.surfaces);
   if (!spec.cfd_trim || spec.restart) {
     if (spec.restart) {
-      point.prepare(c.flow.alpha_deg, c.flow.beta_deg);
+      point.prepare(c.flow.alpha_deg, c.flow.beta_deg, trim_deflections);
     } else {
-      const auto steady = point.solve(c.flow.alpha_deg, c.flow.beta_deg);
+      const auto steady = point.solve(c.flow.alpha_deg, c.flow.beta_deg, trim_deflections);
       r.steady_iterations = steady.steady.iterations;
       if (out) {
         *out << fmt::format(
@@ -251,6 +283,7 @@ CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCas
   at_cg.moment_reference_m = fast->cg_m();
   auto aero = std::make_shared<CoupledAero>(fast->parts().aero, at_cg, spec.control_increments,
                                             ControlDeflections{});
+  aero->set_controls_in_flow(controls.in_flow);
   flightsim::AircraftParts parts = fast->parts();
   parts.aero = aero;
   const flightsim::AircraftModel flown(parts, fast->rigid_body(), fast->cg_m());
@@ -267,6 +300,7 @@ CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCas
   ls.corrector_passes = spec.corrector_passes;
   ls.inlet_marker = spec.inlet_marker;
   ls.nozzle_marker = spec.nozzle_marker;
+  ls.surfaces = point.surfaces();  // nullptr when none transpire
   CoupledTimeLoop loop(p, solver, controller, ls);
   if (spec.restart) {
     loop.restore_checkpoint(checkpoint);

@@ -20,6 +20,7 @@
 #include "flightsim/pilot/pilot_model.hpp"
 #include "flightsim/simulation/time_history.hpp"
 #include "solver/case/case_file.hpp"
+#include "solver/steady/control_surfaces.hpp"
 
 namespace vft::sweeps {
 
@@ -37,7 +38,17 @@ struct CoupledRunSpec {
   double duration_s = 1.0;
   double time_step_s = 0.01;
   int corrector_passes = 0;  // 0: loose; 1: predictor-corrector
+  // How the deflections act (sweeps/coupled_controls.hpp): "auto" (transpiration on the mesh's
+  // control-surface markers where it has them, else increments), "transpiration" (every surface
+  // of the aircraft must be in the mesh) or "increments".
+  std::string control_mode = "auto";
+  // The fast model's increments for the controls the flow does not see (false: recorded only).
   bool control_increments = true;
+  // The aircraft file whose [geometry] control surfaces (hinge lines) transpire; empty: none,
+  // unless `surfaces` is given (a caller's own, e.g. a test's flap named as an elevator).
+  std::filesystem::path aircraft_file;
+  std::vector<solver::ControlSurface> surfaces;
+  std::filesystem::path source;  // the coupled-run file (its errors' file; empty: the case's)
   double integration_step_s = 1.0 / 200.0;
   int max_inner_iterations = 30;
   double inner_drop_orders = 3.0;
@@ -73,6 +84,11 @@ struct CoupledRunResult {
   int cfd_trim_solutions = 0;
   bool cfd_trim_converged = false;
   double cfd_trim_unbalanced_x = 0, cfd_trim_unbalanced_z = 0, cfd_trim_unbalanced_cm = 0;
+  // How the deflections acted: "transpiration", "increments" or "recorded"; the surfaces that
+  // transpired; the one-line statement the run printed.
+  std::string control_mode;
+  std::vector<std::string> transpired_surfaces;
+  std::string control_note;
   double wall_s = 0;
   double steady_wall_s = 0;  // of the steady start
   int ranks = 1;

@@ -8,6 +8,7 @@ CoupledRunSpec read_coupled_run_file(const std::filesystem::path& path) {
   const TomlDocument doc = TomlDocument::parse_file(path);
   const TomlTable root = doc.root();
   CoupledRunSpec s;
+  s.source = path;
   // [flight] is what flightsim flies; a [controller] library flies the mesh without it.
   if (!root.contains("flight") && !root.contains("controller")) {
     throw root.error("expected a [flight] table (or a [controller] library)");
@@ -23,12 +24,30 @@ CoupledRunSpec read_coupled_run_file(const std::filesystem::path& path) {
     s.aero = flight->string_or("aero", s.aero);
     s.engine = flight->string_or("engine", s.engine);
     s.xcg = flight->number_or("xcg", s.xcg, NumberBounds::closed(0.1, 0.6));
+    if (flight->contains("aircraft")) {
+      std::filesystem::path a(flight->string("aircraft"));
+      if (a.is_relative()) a = std::filesystem::absolute(path).parent_path() / a;
+      if (!std::filesystem::is_regular_file(a)) {
+        throw flight->error("aircraft",
+                            "expected the aircraft file (TOML with [geometry] control "
+                            "surfaces), found no file " +
+                                a.lexically_normal().string());
+      }
+      s.aircraft_file = a.lexically_normal();
+    }
   }
   if (const auto c = root.optional_table("coupling")) {
     s.duration_s = c->number_or("duration_s", s.duration_s, NumberBounds::positive());
     s.time_step_s = c->number_or("time_step_s", s.time_step_s, NumberBounds::closed(1e-5, 0.1));
     s.corrector_passes =
         static_cast<int>(c->integer_or("corrector_passes", 0, NumberBounds::closed(0, 5)));
+    s.control_mode =
+        c->choice_or("control_surfaces", {"auto", "transpiration", "increments"}, s.control_mode);
+    if (s.control_mode == "transpiration" && s.aircraft_file.empty()) {
+      throw c->error("control_surfaces",
+                     "transpiration needs [flight] aircraft (the aircraft file with the hinge "
+                     "lines of the mesh's control surfaces)");
+    }
     s.control_increments = c->boolean_or("control_increments", s.control_increments);
     s.integration_step_s =
         c->number_or("integration_step_s", s.integration_step_s, NumberBounds::closed(1e-5, 0.1));

@@ -101,4 +101,42 @@ std::map<std::string, double> surface_deflections(
   return out;
 }
 
+ControlsInFlow controls_moving(const std::string& n) {
+  ControlsInFlow c;
+  if (n == "htail_left" || n == "htail_right" || n == "htail") {
+    c.elevator = true;
+  } else if (n == "flaperon_right" || n == "flaperon_left") {
+    c.aileron = c.trailing_edge_flap = true;
+  } else if (n == "rudder") {
+    c.rudder = true;
+  } else if (n == "lef_left" || n == "lef_right") {
+    c.leading_edge_flap = true;
+  }
+  return c;
+}
+
+ControlsInFlow controls_moving(const std::vector<solver::ControlSurface>& surfaces) {
+  ControlsInFlow all;
+  for (const auto& s : surfaces) {
+    const ControlsInFlow c = controls_moving(s.name);
+    all.elevator |= c.elevator;
+    all.aileron |= c.aileron;
+    all.rudder |= c.rudder;
+    all.leading_edge_flap |= c.leading_edge_flap;
+    all.trailing_edge_flap |= c.trailing_edge_flap;
+  }
+  return all;
+}
+
+ControlDeflections flow_deflections(const ControlDeflections& d, const ControlsInFlow& f,
+                                    const ControlDeflections& rest) {
+  ControlDeflections out = rest;
+  if (f.elevator) out.elevator_rad = d.elevator_rad;
+  if (f.aileron) out.aileron_rad = d.aileron_rad;
+  if (f.rudder) out.rudder_rad = d.rudder_rad;
+  if (f.leading_edge_flap) out.leading_edge_flap_rad = d.leading_edge_flap_rad;
+  if (f.trailing_edge_flap) out.trailing_edge_flap_rad = d.trailing_edge_flap_rad;
+  return out;
+}
+
 }  // namespace vft::sweeps

@@ -16,9 +16,12 @@
 // file's, on the chord plane of each section (the mean line's offset of a cambered section,
 // millimetres, is left out: it moves only the rate term's lever arm, not the rotated normals).
 //
-// Transpiration is a first-order model: for a flap it matches the re-meshed geometry to a few
-// per cent, for an all-moving tail turned whole it overestimates the lift (+14 % at 1 deg on a
-// NACA 0006, docs/solver.md), which stands until the tail is re-meshed or moved.
+// Transpiration is a first-order model, and its error has either sign: for a 25 % flap on a
+// NACA 0012 it matches the re-meshed flap to a few per cent; for an all-moving tail turned whole
+// it overestimated the lift by 14 % at 1 deg on a NACA 0006 (docs/solver.md), while on the
+// coarse fighter the htail at +5 deg gave dCL 0.926 and dCm 0.920 of the re-meshed tail's, 7-8 %
+// LOW (bench/htail_transpiration_vs_remesh.sh, docs/validation.md). A coupled run that flies
+// the elevator by transpiration carries that error in its control power.
 #include <map>
 #include <string>
 #include <vector>
@@ -37,5 +40,30 @@ std::vector<solver::ControlSurface> aircraft_control_surfaces(const AircraftDefi
 // surface the mapping does not know (a name not listed above) gets none.
 std::map<std::string, double> surface_deflections(
     const ControlDeflections& d, const std::vector<solver::ControlSurface>& surfaces);
+
+// Which of flightsim's generalized controls the CFD flow sees (by transpiration): where it does,
+// the coupled run adds no fast-model increment for it (no double counting).
+struct ControlsInFlow {
+  bool elevator = false, aileron = false, rudder = false, leading_edge_flap = false,
+       trailing_edge_flap = false;
+  [[nodiscard]] bool any() const noexcept {
+    return elevator || aileron || rudder || leading_edge_flap || trailing_edge_flap;
+  }
+  [[nodiscard]] bool all() const noexcept {
+    return elevator && aileron && rudder && leading_edge_flap && trailing_edge_flap;
+  }
+};
+
+// The generalized controls that move the surface `name` in surface_deflections (none for a name
+// the mapping does not know).
+ControlsInFlow controls_moving(const std::string& name);
+
+// The controls every surface of `surfaces` moves, or'ed.
+ControlsInFlow controls_moving(const std::vector<solver::ControlSurface>& surfaces);
+
+// `d` with the controls not in `in_flow` set to `rest` (the mesh's own deflections, 0 for an
+// undeflected mesh): the deflections the flow already contains.
+ControlDeflections flow_deflections(const ControlDeflections& d, const ControlsInFlow& in_flow,
+                                    const ControlDeflections& rest = {});
 
 }  // namespace vft::sweeps
