@@ -202,8 +202,10 @@ void fit_store_increments(const FitCommand& o, db::Database& database, Surrogate
     for (const auto& p : summary.parts) {
       parts[p.name] = {
           {"points", p.points}, {"parameters", p.parameters}, {"rms", p.rms}, {"range", p.range}};
-      std::cout << fmt::format("  {:<10} {:>6} points  RMS {:.4g} (increment range {:.4g})\n",
-                               p.name, p.points, p.rms, p.range);
+      if (!p.note.empty()) parts[p.name]["note"] = p.note;
+      std::cout << fmt::format("  {:<10} {:>6} points  RMS {:.4g} (increment: {}){}\n", p.name,
+                               p.points, p.rms, relative_error_text(p),
+                               p.note.empty() ? "" : "; " + p.note);
     }
     incs[c.name] = {{"stores", c.stores},
                     {"variables", vars},
@@ -265,15 +267,15 @@ void run_fit(const FitCommand& o) {
     fit["parts"][p.name] = {{"points", p.points},   {"parameters", p.parameters},
                             {"rms", p.rms},         {"range", p.range},
                             {"seconds", p.seconds}, {"iterations", p.iterations}};
+    if (!p.note.empty()) fit["parts"][p.name]["note"] = p.note;
   }
   std::cout << fmt::format("fitted    {} static points ({} stored), {} derivatives, {:.2f} s\n",
                            d.data.points.size(), stored, d.data.derivatives.size(),
                            summary.seconds);
   for (const auto& p : summary.parts) {
-    std::cout << fmt::format(
-        "  {:<10} {:>6} points {:>6} parameters  RMS {:.4g} ({:.3f} % of "
-        "range)\n",
-        p.name, p.points, p.parameters, p.rms, p.range > 0 ? 100 * p.rms / p.range : 0.0);
+    std::cout << fmt::format("  {:<10} {:>6} points {:>6} parameters  RMS {:.4g} ({}){}\n", p.name,
+                             p.points, p.parameters, p.rms, relative_error_text(p),
+                             p.note.empty() ? "" : "; " + p.note);
   }
   if (o.folds > 1) {
     const ErrorStats cv = cross_validate(spec, d.data, opt, o.folds);

@@ -49,7 +49,8 @@ void write_daveml(const std::filesystem::path& path, const SurrogateAeroModel& m
       << "    <description>"
       << db::xml_escape(fmt::format("vft surrogate model (source: {} {}, sha256 {}); tables of "
                                     "the cubic B-spline terms on their breakpoints refined {} "
-                                    "times, linear interpolation; body-axis coefficients about "
+                                    "times, linear interpolation (a term without axes: a "
+                                    "constant's initialValue); body-axis coefficients about "
                                     "the model's moment reference",
                                     m.source().kind, m.source().description, m.source().sha256,
                                     options.refine))
@@ -59,7 +60,12 @@ void write_daveml(const std::filesystem::path& path, const SurrogateAeroModel& m
         << "\" units=\"" << units_of(v) << "\">\n    <isInput/>\n  </variableDef>\n";
   }
   for (std::size_t t = 0; t < model.terms().size(); ++t) {
-    out << "  <variableDef name=\"term" << t << "\" varID=\"term" << t << "\" units=\"nd\"/>\n";
+    out << "  <variableDef name=\"term" << t << "\" varID=\"term" << t << "\" units=\"nd\"";
+    // A term without axes is a constant: DAVE-ML's initialValue, no table.
+    if (model.terms()[t].axes.empty()) {
+      out << " initialValue=\"" << number(model.terms()[t].coefficients.at(0)) << "\"";
+    }
+    out << "/>\n";
   }
   // Outputs: sums of the terms times their multipliers (in file units: per degree of a
   // deflection is per radian times the degree).
@@ -94,6 +100,7 @@ void write_daveml(const std::filesystem::path& path, const SurrogateAeroModel& m
   }
   for (std::size_t t = 0; t < model.terms().size(); ++t) {
     const Term& term = model.terms()[t];
+    if (term.axes.empty()) continue;  // a constant (its variableDef's initialValue)
     out << "  <function name=\"term" << t << "_fn\">\n";
     for (int a : term.axes) {
       const auto& ax = model.axes()[static_cast<std::size_t>(a)];

@@ -11,6 +11,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/units.hpp"
 #include "surrogate/gaussian_process.hpp"
 
 namespace vft::surrogate {
@@ -204,10 +205,11 @@ CoefficientFitSummary fit_group(SurrogateModel& model, const std::vector<std::si
     total += maps.back().free_count;
   }
   std::vector<double> p(static_cast<std::size_t>(total), 0.0);
-  double ymin = INFINITY, ymax = -INFINITY;
+  double ymin = INFINITY, ymax = -INFINITY, ymax_abs = 0;
   for (const Row& r : rows) {
     ymin = std::min(ymin, r.y);
     ymax = std::max(ymax, r.y);
+    ymax_abs = std::max(ymax_abs, std::fabs(r.y));
   }
   const double range = ymax - ymin;
 
@@ -216,9 +218,21 @@ CoefficientFitSummary fit_group(SurrogateModel& model, const std::vector<std::si
   ceres::Problem problem(po);
   for (double& v : p) problem.AddParameterBlock(&v, 1);
   std::unique_ptr<ceres::LossFunction> loss;
-  const double scale = options.robust_scale * std::max(range, 1e-12);
+  // The loss's scale is a fraction of the data's size: their range, but not less than a
+  // millionth of their magnitude. With one row, or rows all equal, the range is 0, and a scale
+  // of (nearly) 0 made the loss flat (Cauchy) or its gradient vanish (Huber) at any residual, so
+  // the data row was ignored and the term stayed 0. Rows that differ by less than 1e-6 of their
+  // magnitude differ by round-off or solver convergence, not by outliers, so the loss need not
+  // act below that. All rows 0: any positive scale (the solution is 0).
+  const double size = std::max(range, 1e-6 * ymax_abs);
+  const double scale = options.robust_scale * (size > 0 ? size : 1.0);
   if (options.loss == RobustLoss::huber) loss = std::make_unique<ceres::HuberLoss>(scale);
   if (options.loss == RobustLoss::cauchy) loss = std::make_unique<ceres::CauchyLoss>(scale);
+  // The data rows' loss goes through a wrapper that starts empty (plain least squares) and gets
+  // the robust loss for a second solve from that solution: the plain problem is linear and has
+  // one minimum, which the robust fit then only reweights away from outliers. Started from 0,
+  // Cauchy's (non-convex) loss could settle with every row "an outlier".
+  ceres::LossFunctionWrapper data_loss(nullptr, ceres::DO_NOT_TAKE_OWNERSHIP);
 
   std::vector<std::pair<int, double>> w;
   double product_terms = 0;
@@ -238,7 +252,7 @@ CoefficientFitSummary fit_group(SurrogateModel& model, const std::vector<std::si
   };
   for (const Row& r : rows) {
     row_weights(model, group, maps, offsets, ignore_multiplier, r.input, w);
-    add(w, r.y, loss.get());
+    add(w, r.y, &data_loss);
   }
   // Second divided differences along every axis of every term, over the Greville abscissae of
   // the coefficients (where a spline's coefficients sit: a linear function has coefficients
@@ -316,10 +330,19 @@ CoefficientFitSummary fit_group(SurrogateModel& model, const std::vector<std::si
   so.minimizer_progress_to_stdout = false;
   so.num_threads = 1;
   ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  if (summary.termination_type == ceres::FAILURE) {
-    throw std::runtime_error(
-        fmt::format("surrogate fit of {}: Ceres failed: {}", name, summary.message));
+  int iterations = 0;
+  auto solve = [&] {
+    ceres::Solve(so, &problem, &summary);
+    if (summary.termination_type == ceres::FAILURE) {
+      throw std::runtime_error(
+          fmt::format("surrogate fit of {}: Ceres failed: {}", name, summary.message));
+    }
+    iterations += static_cast<int>(summary.iterations.size());
+  };
+  solve();  // plain least squares
+  if (loss) {
+    data_loss.Reset(loss.get(), ceres::DO_NOT_TAKE_OWNERSHIP);
+    solve();
   }
 
   // Expand the free parameters into the terms' coefficients.
@@ -336,7 +359,27 @@ CoefficientFitSummary fit_group(SurrogateModel& model, const std::vector<std::si
   s.points = rows.size();
   s.parameters = static_cast<std::size_t>(total);
   s.range = range;
-  s.iterations = static_cast<int>(summary.iterations.size());
+  s.lowest = rows.empty() ? 0.0 : ymin;
+  s.highest = rows.empty() ? 0.0 : ymax;
+  s.iterations = iterations;
+  // A group whose terms have no axes is one constant per term: say so, and where it was measured
+  // when that is one condition (a damping derivative from a single forced oscillation).
+  const bool constant = std::all_of(group.begin(), group.end(),
+                                    [&](std::size_t t) { return model.terms()[t].axes.empty(); });
+  if (constant) {
+    std::vector<double> alphas, machs;
+    for (const Row& r : rows) {
+      alphas.push_back(r.input.alpha_rad);
+      machs.push_back(r.input.mach);
+    }
+    alphas = distinct_values(alphas);
+    machs = distinct_values(machs);
+    s.note =
+        alphas.size() == 1 && machs.size() == 1
+            ? fmt::format("constant over alpha and Mach: measured at alpha {:g} deg, M {:g} only",
+                          alphas.front() / units::deg, machs.front())
+            : "constant (no axes)";
+  }
   double sum2 = 0;
   for (const Row& r : rows) {
     double v = 0;
@@ -452,6 +495,17 @@ SurrogateModel fit_model(const ModelSpec& spec, const Dataset& data, const FitOp
   out.mirror = mirror_asymmetry(data.points);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return model;
+}
+
+std::string relative_error_text(const CoefficientFitSummary& s) {
+  if (s.points == 0) return "no data";
+  if (s.range > 0) return fmt::format("{:.3f} % of range", 100 * s.rms / s.range);
+  const double value = s.lowest;  // = s.highest
+  if (value == 0) return fmt::format("{} equal values 0", s.points);
+  const std::string what =
+      s.points == 1 ? std::string("single value") : fmt::format("{} equal values", s.points);
+  return fmt::format("{} {:.6g}, RMS {:.3g} % of |value|", what, value,
+                     100 * s.rms / std::fabs(value));
 }
 
 MirrorAsymmetry mirror_asymmetry(const std::vector<StaticPoint>& points) {

@@ -101,11 +101,19 @@ struct CoefficientFitSummary {
   std::string name;  // "Cm" or "Cm_q_hat" for a rate term group
   std::size_t points = 0;
   std::size_t parameters = 0;
-  double rms = 0;    // of the fit residuals
-  double range = 0;  // max - min of the data
+  double rms = 0;      // of the fit residuals
+  double range = 0;    // max - min of the data
+  double lowest = 0;   // min of the data
+  double highest = 0;  // max of the data
   double seconds = 0;
-  int iterations = 0;
+  int iterations = 0;  // Ceres iterations, the plain and the robust solve together
+  std::string note;    // e.g. that a rate term is a constant measured at one condition
 };
+
+// The RMS relative to what the data span: "0.012 % of range"; where the range is 0 (one point,
+// or rows all equal) relative to the value instead, "single value -16.38, RMS 1e-15 of |value|"
+// (a percentage of a zero range would read as a perfect fit whatever the RMS).
+std::string relative_error_text(const CoefficientFitSummary& s);
 
 // How far static data depart from the mirror symmetry of a symmetric configuration: over the
 // pairs of points that are each other's mirror image (beta, p_hat, r_hat, aileron, rudder
@@ -165,7 +173,8 @@ std::vector<double> default_knots(const std::vector<double>& values, bool mirror
 
 // The structure `vft surrogate fit` builds from the data: one static term per coefficient over
 // the inputs that vary among alpha, beta, Mach and the first varying deflection (at most four),
-// and a rate term S(alpha[, Mach]) per coefficient and rate that has derivative points. Knots
+// and a rate term S(alpha[, Mach]) per coefficient and rate that has derivative points (without
+// the alpha axis when those are at one alpha, without Mach when at one Mach: a constant). Knots
 // per variable from `knots` (SI), else the distinct data values when at most 25 (beta mirrored
 // about 0 for a symmetric configuration), else 12 evenly spaced. std::invalid_argument when a
 // second deflection varies (the automatic structure does not combine them).

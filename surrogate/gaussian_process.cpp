@@ -316,9 +316,10 @@ void GaussianProcessModel::factorize() {
         p.points.rows() == 0) {
       throw std::invalid_argument(fmt::format("Gaussian process part {}: inconsistent sizes", k));
     }
+    // A term without inputs is allowed: its kernel is the constant signal variance (a rate
+    // derivative measured at one condition, constant over alpha and Mach).
     for (const GpTerm& t : p.terms) {
-      if (t.length_scales.size() != t.inputs.size() || t.inputs.empty() ||
-          t.multiplier >= static_cast<int>(cols) ||
+      if (t.length_scales.size() != t.inputs.size() || t.multiplier >= static_cast<int>(cols) ||
           t.beta_input >= static_cast<int>(t.inputs.size())) {
         throw std::invalid_argument(fmt::format("Gaussian process part {}: bad term", k));
       }
@@ -762,6 +763,8 @@ GpPart gp_fit_part(const ModelSpec& spec, const std::vector<const TermSpec*>& gr
   summary.points = rows.size();
   summary.parameters = static_cast<std::size_t>(like.parameter_count());
   summary.range = hi - lo;
+  summary.lowest = lo;
+  summary.highest = hi;
   summary.iterations = p.iterations;
   double sum2 = 0;
   const GaussianProcessModel single(options.kernel, {p}, {});

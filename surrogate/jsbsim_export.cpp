@@ -99,7 +99,8 @@ std::string jsbsim_aerodynamics(const SurrogateAeroModel& m, const JsbsimExportO
       << fmt::format("wingarea {:.6g} FT2, wingspan {:.6g} FT, chord {:.6g} FT.\n",
                      r.area_m2 / units::ft2, r.span_m / units::ft, r.chord_m / units::ft)
       << "     Tables: each term on its axes' breakpoints refined " << options.refine
-      << " times (JSBSim interpolates linearly and clamps at the ends). -->\n"
+      << " times (JSBSim interpolates linearly and clamps at the ends); a term without axes is\n   "
+         "  a constant <value>. -->\n"
       << "<aerodynamics>\n";
   for (int c = 0; c < kCoefficientCount; ++c) {
     out << "  <axis name=\"" << kJsbAxes[c] << "\">\n";
@@ -115,6 +116,7 @@ std::string jsbsim_aerodynamics(const SurrogateAeroModel& m, const JsbsimExportO
       for (int a : term.axes) {
         what += fmt::format(" {}", file_name(model.axes()[static_cast<std::size_t>(a)].variable));
       }
+      if (term.axes.empty()) what += " nothing (a constant)";
       out << "    <function name=\"aero/vft/" << coefficient_name(c) << "_term" << t << "\">\n"
           << "      <description>" << db::xml_escape(what) << "</description>\n"
           << "      <product>\n"
@@ -126,9 +128,15 @@ std::string jsbsim_aerodynamics(const SurrogateAeroModel& m, const JsbsimExportO
           out << "        <property>" << p << "</property>\n";
         }
       }
+      const std::size_t d = term.axes.size();
+      if (d == 0) {
+        // A term without axes is a constant: a <value> in the product instead of a table.
+        out << "        <value>" << jsb_number(term.coefficients.at(0)) << "</value>\n"
+            << "      </product>\n    </function>\n";
+        continue;
+      }
       out << "        <table>\n";
       static constexpr const char* kLookup[3] = {"row", "column", "table"};
-      const std::size_t d = term.axes.size();
       for (std::size_t k = 0; k < d; ++k) {
         out << "          <independentVar lookup=\"" << kLookup[k] << "\">"
             << jsbsim_property(model.axes()[static_cast<std::size_t>(term.axes[k])].variable)

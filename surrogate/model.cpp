@@ -55,6 +55,8 @@ template <bool G>
 double contract_any(int d, const double* c, const int* strides, const BasisAt* const* at,
                     double* grad) {
   switch (d) {
+    case 0:
+      return c[0];  // a term without axes is a constant (no gradient along any axis)
     case 1:
       return contract<1, G>(c, strides, at, grad);
     case 2:
@@ -176,8 +178,8 @@ void SurrogateModel::prepare() {
     if (term.coefficient < 0 || term.coefficient >= kCoefficientCount) {
       throw std::invalid_argument(fmt::format("surrogate term {}: no coefficient", t));
     }
-    if (term.axes.empty() || term.axes.size() > static_cast<std::size_t>(kMaxTermAxes)) {
-      throw std::invalid_argument(fmt::format("surrogate term {}: needs 1 to {} axes, has {}", t,
+    if (term.axes.size() > static_cast<std::size_t>(kMaxTermAxes)) {
+      throw std::invalid_argument(fmt::format("surrogate term {}: needs 0 to {} axes, has {}", t,
                                               static_cast<int>(kMaxTermAxes), term.axes.size()));
     }
     std::array<int, kMaxTermAxes> stride{};

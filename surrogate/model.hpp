@@ -53,8 +53,10 @@ struct Axis {
 };
 
 struct Term {
-  int coefficient = 0;    // 0..5: CX .. Cn
-  std::vector<int> axes;  // indices into SurrogateModel::axes(), 1..kMaxTermAxes of them
+  int coefficient = 0;  // 0..5: CX .. Cn
+  // Indices into SurrogateModel::axes(), 0..kMaxTermAxes of them. None: the term is one constant
+  // (times its multiplier), e.g. a damping derivative measured at a single condition.
+  std::vector<int> axes;
   std::optional<AeroVariable> multiplier;
   BetaSymmetry beta_symmetry = BetaSymmetry::none;  // imposed by the fit
   std::vector<double> coefficients;                 // row-major over `axes` (the last axis fastest)

@@ -83,7 +83,14 @@ ModelSpec automatic_spec(const Dataset& data,
   }
   if (!rates.empty()) {
     const bool with_mach = distinct_values(mach_values).size() > 1;
-    std::vector<AeroVariable> vars = {AeroVariable::alpha};
+    // Derivatives at a single alpha say nothing about how they vary with it: the term is taken
+    // constant along alpha (no alpha axis), as a damping derivative measured at one point is,
+    // rather than a spline over the static alpha knots fixed by one point and the smoothing
+    // penalty alone. With a single Mach as well the term is one constant.
+    const bool with_alpha = distinct_values(alpha_values).size() > 1;
+    std::vector<AeroVariable> vars;
+    vars.reserve(2);  // (GCC 12's false -Warray-bounds on a push_back after a 1-element list)
+    if (with_alpha) vars.push_back(AeroVariable::alpha);
     if (with_mach) vars.push_back(AeroVariable::mach);
     // The rate terms share the static axes where they exist.
     if (std::find(main.begin(), main.end(), AeroVariable::mach) == main.end() && with_mach) {

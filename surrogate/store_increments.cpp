@@ -225,16 +225,14 @@ ModelSpec increment_spec(const Dataset& data, bool symmetric_configuration) {
     // initializer list of one element.
     std::vector<AeroVariable> rv;
     rv.reserve(2);
-    rv.push_back(AeroVariable::alpha);
+    // Derivatives at a single alpha: the increment is constant along alpha (as automatic_spec
+    // takes the clean term), and with a single Mach one constant per coefficient and rate.
+    if (alphas.size() >= 2) rv.push_back(AeroVariable::alpha);
     if (machs.size() >= 3) {
       rv.push_back(AeroVariable::mach);
       if (std::find(vars.begin(), vars.end(), AeroVariable::mach) == vars.end()) {
         s.axes.push_back({AeroVariable::mach, default_knots(machs, false)});
       }
-    }
-    if (alphas.size() < 2) {
-      throw std::invalid_argument(
-          "store increment: the rate derivatives are at fewer than two alphas");
     }
     for (const auto& [c, rate] : rates) s.terms.push_back({c, rv, rate});
   }

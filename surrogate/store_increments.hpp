@@ -83,8 +83,9 @@ Dataset increment_data(const SurrogateModel& clean, const Dataset& configuration
 // The increment's structure: one static term per coefficient over alpha and the inputs among
 // beta, Mach and one deflection with at least three distinct values in `data` (fewer: the
 // increment is constant along it, the mean of its data); a rate term S(alpha[, Mach]) per
-// coefficient and rate with derivative points. std::invalid_argument when alpha has fewer than
-// two values or two deflections vary.
+// coefficient and rate with derivative points (alpha where they are at two alphas or more, Mach
+// at three Machs or more; at one alpha and Mach the term is a constant). std::invalid_argument
+// when the static points' alpha has fewer than two values or two deflections vary.
 ModelSpec increment_spec(const Dataset& data, bool symmetric_configuration);
 
 // Fits one configuration's increment. Symmetric (CY, Cl, Cn odd in beta, the data mirrored)
