@@ -14,10 +14,12 @@
 #include <fstream>
 #include <numbers>
 
+#include "core/error.hpp"
 #include "solver/case/case_file.hpp"
 #include "solver/coupling/coupled_time_loop.hpp"
 #include "sweeps/cfd_trim_point.hpp"
 #include "sweeps/coupled_run.hpp"
+#include "sweeps/coupled_run_file.hpp"
 #include "tests/solver/naca_ogrid.hpp"
 
 namespace vft::sweeps {
@@ -222,6 +224,41 @@ TEST(CoupledTranspiration, CfdTrimWithTheElevatorInTheFlowBalances) {
   ASSERT_TRUE(r.cfd_trim_converged);
   EXPECT_LE(std::abs(r.cfd_trim_unbalanced_z), 2e-3);
   EXPECT_LE(std::abs(r.cfd_trim_unbalanced_cm), 2e-4);
+}
+
+// The run file's aircraft through run_coupled: the example fighter's surfaces on this mesh (which
+// has none of their markers) fall back to the increments, said in the note and the history; asked
+// for explicitly, transpiration stops before any CFD with the run file, the key and the first
+// missing marker named.
+TEST(CoupledTranspiration, FighterFileOnAStandInMeshFallsBackToIncrements) {
+  const auto dir = flap_dir("files");
+  std::filesystem::create_directories(dir);
+  const auto aircraft =
+      std::filesystem::path(VFT_SOURCE_DIR) / "examples" / "aircraft" / "generic_fighter.toml";
+  const std::string flight =
+      "[flight]\nmach = 0.5\naltitude_m = 3000.0\nmaneuver = \"pitch_doublet\"\naircraft = \"" +
+      aircraft.string() + "\"\n[coupling]\nduration_s = 0.02\ntime_step_s = 0.01\n";
+  std::ofstream(dir / "auto.toml") << flight;
+  const auto spec = read_coupled_run_file(dir / "auto.toml");
+  const auto r = run_coupled(spec, transpired_flap_case("fighter-auto"), MPI_COMM_SELF, nullptr);
+  EXPECT_EQ(r.control_mode, "increments");
+  EXPECT_TRUE(r.transpired_surfaces.empty());
+  EXPECT_NE(r.control_note.find("none of " + aircraft.string()), std::string::npos)
+      << r.control_note;
+  for (const double v : r.history.column("control_transpiration")) EXPECT_EQ(v, 0.0);
+  for (const double v : r.history.column("control_increments")) EXPECT_EQ(v, 1.0);
+  std::ofstream(dir / "explicit.toml") << flight << "control_surfaces = \"transpiration\"\n";
+  try {
+    (void)run_coupled(read_coupled_run_file(dir / "explicit.toml"),
+                      transpired_flap_case("fighter-explicit"), MPI_COMM_SELF, nullptr);
+    FAIL() << "transpiration on a mesh without the surfaces' markers was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("explicit.toml"), std::string::npos) << m;
+    EXPECT_NE(m.find("coupling.control_surfaces"), std::string::npos) << m;
+    EXPECT_NE(m.find("is not a slip_wall marker"), std::string::npos) << m;
+    EXPECT_NE(m.find("flap.su2"), std::string::npos) << m;
+  }
 }
 
 }  // namespace
