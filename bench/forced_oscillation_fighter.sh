@@ -1,66 +1,25 @@
 #!/usr/bin/env bash
 # Cost of one forced pitch oscillation on the coarse example fighter (issue 10's benchmark,
 # bench/RESULTS.md "Forced oscillation on the coarse fighter"): cycles to periodic, inner
-# iterations, wall time on N ranks. Writes its case file (the numerics of
-# examples/solver/fighter_coarse_m06.toml as committed, plus [unsteady] and [motion]) into OUT and
-# runs `vft solve` on it; prints the figures from result.json and the machine's load.
+# iterations, wall time on N ranks. Its case (in OUT) is examples/solver/fighter_coarse_m06.toml
+# with the first-order operator (the defect correction RESULTS.md measured; the Newton-Krylov
+# operator came after), plus [unsteady] and [motion]; runs `vft solve` on it and prints the
+# figures from result.json and the machine's load.
 #   bench/forced_oscillation_fighter.sh [VFT] [RANKS] [OUT]
-# The mesh first: vft mesh examples/aircraft/generic_fighter.toml --config clean --level coarse \
-#                   -o demo-output/fighter/fighter_clean_coarse.msh
+# The mesh and the case: bench/fighter_case_setup.sh (DRY_RUN=1 writes the case, runs nothing).
 set -euo pipefail
-root="$(cd "$(dirname "$0")/.." && pwd)"
-vft="${1:-$root/build/cli/vft}"
-ranks="${2:-2}"
-out="${3:-$root/demo-output/bench_forced_oscillation_fighter}"
+source "$(dirname "$0")/fighter_case_setup.sh" bench_forced_oscillation_fighter "$@"
 steps="${STEPS_PER_PERIOD:-16}"
 inner="${INNER_ITERATIONS:-10}"
 cycles="${MAX_CYCLES:-6}"
-mesh="$root/demo-output/fighter/fighter_clean_coarse.su2"
-[[ -f "$mesh" ]] || { echo "missing $mesh: make it with vft mesh (see the header)" >&2; exit 2; }
-mkdir -p "$out"
-cat > "$out/case.toml" <<TOML
-# Written by bench/forced_oscillation_fighter.sh: pitch 1 deg about the moment reference at
+fighter_case_set linear_operator '"first_order"'
+fighter_case_set max_iterations "${STEADY_ITERATIONS:-300}"
+# No surface files: only the loops are wanted, and 16 x 6 steps of fields would be large.
+sed -i '/^directory = /a surface_vtu = false\nhdf5_fields = false' "$out/case.toml"
+cat >> "$out/case.toml" <<TOML
+
+# Added by bench/forced_oscillation_fighter.sh: pitch 1 deg about the moment reference at
 # k = 0.1, mean alpha 4 deg, M 0.6, $steps steps per period, $inner inner iterations.
-[mesh]
-file = "$mesh"
-axes = "x_aft_z_up"
-[flow]
-mach = 0.6
-alpha_deg = 4.0
-[reference]
-area_m2 = 27.87
-chord_m = 3.45
-span_m = 9.144
-moment_reference_m = [0.0, 0.0, 0.0]
-[boundaries]
-fuselage = "slip_wall"
-inlet = "slip_wall"
-nozzle = "slip_wall"
-wing_left = "slip_wall"
-wing_right = "slip_wall"
-flaperon_left = "slip_wall"
-flaperon_right = "slip_wall"
-lef_left = "slip_wall"
-lef_right = "slip_wall"
-htail_left = "slip_wall"
-htail_right = "slip_wall"
-vtail = "slip_wall"
-rudder = "slip_wall"
-farfield = "farfield"
-[numerics]
-flux = "roe"
-limiter = "venkatakrishnan"
-venkatakrishnan_k = 5.0
-cfl_start = 5.0
-cfl_max = 1000.0
-cfl_ramp_factor = 1.2
-first_order_iterations = 20
-freeze_limiter_after = 60
-jacobian_update_every = 3
-preconditioner_precision = "single"
-[convergence]
-max_iterations = ${STEADY_ITERATIONS:-300}
-residual_drop_orders = 5.0
 [unsteady]
 time_scheme = "bdf2"
 steps_per_period = $steps
@@ -73,13 +32,8 @@ reduced_frequency = 0.1
 min_cycles = 2
 max_cycles = $cycles
 periodic_tolerance = 0.01
-[output]
-directory = "$out"
-surface_vtu = false
-hdf5_fields = false
 TOML
-echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+fighter_launch_or_stop
 start=$(date +%s.%N)
 /usr/bin/time -f "cpu user %U s, system %S s (all ranks), max rss %M kB" \
   mpiexec -n "$ranks" "$vft" solve "$out/case.toml" > "$out/solve.log" 2> "$out/time.log" || {

@@ -5,10 +5,7 @@
 #include <numbers>
 
 #include "cli/solve_summary.hpp"
-#include "core/version.hpp"
 #include "db/result_shard.hpp"
-#include "solver/mesh/read_mesh.hpp"
-#include "solver/steady/flow_setup.hpp"
 
 namespace vft::cli {
 namespace {
@@ -74,40 +71,25 @@ nlohmann::json oscillation_summary_json(const solver::SolverCase& c,
 void write_oscillation_shard(const std::filesystem::path& path, const solver::SolverCase& c,
                              const sweeps::ForcedOscillationResult& r,
                              const std::string& started_at) {
-  db::ResultShard s;
-  s.case_info =
-      solve_shard_case(c, static_cast<std::int64_t>(solver::read_mesh(c.mesh_file).node_count()));
-  s.case_info.kind = db::CaseKind::forced_oscillation;
-  s.case_info.motion = motion_json(r);
-  s.case_info.key = db::case_key(s.case_info);
-  s.run.status = db::RunStatus::ok;
-  s.run.started_at = started_at;
-  s.run.finished_at = db::utc_timestamp_now();
-  s.run.wall_time_s = r.wall_s;
-  s.run.ranks = r.ranks;
-  fill_run_provenance(s.run);
+  UnsteadyCase u;
+  u.kind = db::CaseKind::forced_oscillation;
+  u.motion = motion_json(r);
+  db::ResultShard s = unsteady_shard(c, u, started_at, r.wall_s, r.ranks);
   s.run.convergence = {{"cycles", r.cycles},
                        {"periodic", r.periodic},
                        {"last_cycle_change", r.cycle_change.empty() ? 0.0 : r.cycle_change.back()},
                        {"steady_iterations", r.steady_iterations},
                        {"inner_iterations", r.inner_iterations},
                        {"converged", r.periodic}};
-  db::ShardResults results;
-  // The moment reference in body axes, as every other result states it.
-  results.reference = c.reference;
-  results.reference.moment_reference_m =
-      solver::body_from_mesh(c.mesh_axes) * c.reference.moment_reference_m;
-  results.total = last_cycle_mean(r);
-  s.results = results;
+  s.results->total = last_cycle_mean(r);
   for (const auto& [name, value] : r.derivatives) {
     s.derivatives.push_back({name, value, r.reduced_frequency, r.amplitude_rad * kDeg});
   }
-  const auto folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   for (const auto& out : r.outputs) {
     if (out.filename() != "oscillation.h5") continue;
     for (const char* coefficient : {"CL", "Cm"}) {
-      s.hdf5.push_back({"time_history", std::filesystem::relative(out, folder),
-                        std::string("/history/") + coefficient});
+      s.hdf5.push_back(
+          {"time_history", relative_to_shard(out, path), std::string("/history/") + coefficient});
     }
   }
   db::write_result_shard(path, s);

@@ -11,6 +11,7 @@
 #include "db/result_shard.hpp"
 #include "db/sha256.hpp"
 #include "solver/mesh/read_mesh.hpp"
+#include "solver/steady/flow_setup.hpp"
 
 namespace vft::cli {
 namespace {
@@ -123,10 +124,7 @@ void write_solve_shard(const std::filesystem::path& path, const solver::SolverCa
   s.results = results;
   for (const auto& out : r.outputs) {
     if (out.filename() == "fields.h5") {
-      s.hdf5.push_back(
-          {"surface_field",
-           std::filesystem::relative(out, path.parent_path().empty() ? "." : path.parent_path()),
-           "/fields/cp"});
+      s.hdf5.push_back({"surface_field", relative_to_shard(out, path), "/fields/cp"});
     }
   }
   db::write_result_shard(path, s);
@@ -153,6 +151,38 @@ void fill_run_provenance(db::ShardRun& run) {
   run.host = host;
   run.vft_version = std::string(vft::version());
   run.git_sha = std::string(vft::git_sha());
+}
+
+db::ResultShard unsteady_shard(const solver::SolverCase& c, const UnsteadyCase& u,
+                               const std::string& started_at, double wall_s, int ranks) {
+  db::ResultShard s;
+  s.case_info =
+      solve_shard_case(c, static_cast<std::int64_t>(solver::read_mesh(c.mesh_file).node_count()));
+  s.case_info.kind = u.kind;
+  s.case_info.motion = u.motion;
+  auto& condition = s.case_info.condition;
+  if (u.mach) condition.mach = *u.mach;
+  if (u.alpha_deg) condition.alpha_deg = *u.alpha_deg;
+  if (u.beta_deg) condition.beta_deg = *u.beta_deg;
+  s.case_info.key = db::case_key(s.case_info);
+  s.run.status = db::RunStatus::ok;
+  s.run.started_at = started_at;
+  s.run.finished_at = db::utc_timestamp_now();
+  s.run.wall_time_s = wall_s;
+  s.run.ranks = ranks;
+  fill_run_provenance(s.run);
+  db::ShardResults results;
+  results.reference = c.reference;
+  results.reference.moment_reference_m =
+      solver::body_from_mesh(c.mesh_axes) * c.reference.moment_reference_m;
+  s.results = results;
+  return s;
+}
+
+std::filesystem::path relative_to_shard(const std::filesystem::path& file,
+                                        const std::filesystem::path& shard) {
+  return std::filesystem::relative(
+      file, shard.parent_path().empty() ? std::filesystem::path(".") : shard.parent_path());
 }
 
 nlohmann::json solve_summary_json(const solver::SolverCase& c, const solver::CaseRunResult& r) {

@@ -26,17 +26,19 @@ inline CapturedRun vft(const std::vector<std::string>& args) {
 // cases skip without it and say so.
 inline bool solver_available() { return vft({"solve", "--help"}).status.ok(); }
 
-inline std::filesystem::path write_eight_case_campaign(const ScratchDir& dir,
-                                                       const std::string& resources) {
+// A campaign on the NACA 0012 mesh of data/meshes (copied into `dir` as naca0012.su2, extruded,
+// its two markers mapped), named `name`, its database out/<database>, written as dir/<file>:
+// `rest` is the TOML after [mesh] (configurations, sweeps, solver, resources).
+inline std::filesystem::path write_naca0012_campaign(const ScratchDir& dir, const std::string& file,
+                                                     const std::string& name,
+                                                     const std::string& database,
+                                                     const std::string& rest) {
   std::filesystem::copy_file(source_dir() / "data/meshes/naca0012/mesh_NACA0012_inv.su2",
                              dir.path() / "naca0012.su2",
                              std::filesystem::copy_options::overwrite_existing);
-  // A mesh whose header is fine (so the campaign can plan it) but whose body is truncated: the
-  // solver refuses it, so every case of that configuration fails at run time.
-  dir.write("broken.su2", "NDIME= 2\nNELEM= 1\n5 0 1 2 0\nNPOIN= 3\n0.0 0.0\n");
-  const std::string text = "[campaign]\nname = \"eight cases\"\naircraft = \"" +
-                           example_aircraft().string() + R"toml("
-database = "out/eight.db"
+  return dir.write(file, "[campaign]\nname = \"" + name + "\"\naircraft = \"" +
+                             example_aircraft().string() + "\"\ndatabase = \"out/" + database +
+                             R"toml("
 
 [mesh]
 file = "naca0012.su2"
@@ -44,7 +46,16 @@ axes = "x_aft_y_up"
 extrude_2d_thickness = 0.1
 markers = { airfoil = "slip_wall", farfield = "farfield" }
 
-[[configurations]]
+)toml" + rest);
+}
+
+inline std::filesystem::path write_eight_case_campaign(const ScratchDir& dir,
+                                                       const std::string& resources) {
+  // A mesh whose header is fine (so the campaign can plan it) but whose body is truncated: the
+  // solver refuses it, so every case of that configuration fails at run time.
+  dir.write("broken.su2", "NDIME= 2\nNELEM= 1\n5 0 1 2 0\nNPOIN= 3\n0.0 0.0\n");
+  return write_naca0012_campaign(dir, "eight.toml", "eight cases", "eight.db",
+                                 R"toml([[configurations]]
 name = "good"
 
 [[configurations]]
@@ -62,8 +73,7 @@ residual_drop_orders = 2.0
 
 [resources]
 max_cases_per_task = 2
-)toml" + resources;
-  return dir.write("eight.toml", text);
+)toml" + resources);
 }
 
 struct Loaded {

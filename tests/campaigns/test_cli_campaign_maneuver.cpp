@@ -18,24 +18,13 @@ namespace fs = std::filesystem;
 
 TEST(CampaignCli, PrescribedManeuverCaseLandsInTheDatabaseWithItsHistories) {
   ScratchDir dir("maneuver");
-  fs::copy_file(source_dir() / "data/meshes/naca0012/mesh_NACA0012_inv.su2",
-                dir.path() / "naca0012.su2");
   // A 2-step pitch-up of the extruded NACA 0012 (a 2-D mesh pitches only: beta, p, r stay 0):
   // this checks the path and the records, not the replay's accuracy
   // (tests/sweeps/verification/test_maneuver_replay.cpp does that).
   dir.write("pitchup.csv",
             "time_s,alpha_deg,beta_deg,p_deg_s,q_deg_s,r_deg_s\n0,2,0,0,20,0\n0.02,2.4,0,0,20,0\n");
-  const auto file = dir.write("maneuver.toml", "[campaign]\nname = \"replay\"\naircraft = \"" +
-                                                   example_aircraft().string() + R"toml("
-database = "out/replay.db"
-
-[mesh]
-file = "naca0012.su2"
-axes = "x_aft_y_up"
-extrude_2d_thickness = 0.1
-markers = { airfoil = "slip_wall", farfield = "farfield" }
-
-[[configurations]]
+  const auto file = write_naca0012_campaign(dir, "maneuver.toml", "replay", "replay.db",
+                                            R"toml([[configurations]]
 name = "clean"
 
 [[sweeps]]
