@@ -226,6 +226,31 @@ TEST(CoupledTranspiration, CfdTrimWithTheElevatorInTheFlowBalances) {
   EXPECT_LE(std::abs(r.cfd_trim_unbalanced_cm), 2e-4);
 }
 
+// A CFD-trimmed run with the elevator in the flow restarts on the same trim: the restart trims the
+// fast model again with the recorded offset and prepares the flow with that trim's deflections
+// (no CFD solution repeated); 2 steps straight against 1 + a restart for 1, to the last bit.
+TEST(CoupledTranspiration, CfdTrimmedRestartContinuesTheSameTrajectory) {
+  auto spec = flap_run();
+  spec.duration_s = 0.02;
+  spec.cfd_trim = true;
+  spec.cfd_trim_max_iterations = 10;
+  const auto straight =
+      run_coupled(spec, transpired_flap_case("trim-straight"), MPI_COMM_SELF, nullptr);
+  ASSERT_TRUE(straight.cfd_trim_converged);
+  auto first = spec;
+  first.stop_after_steps = 1;
+  const auto split = transpired_flap_case("trim-split");
+  (void)run_coupled(first, split, MPI_COMM_SELF, nullptr);
+  auto second = spec;
+  second.restart = true;
+  const auto b = run_coupled(second, split, MPI_COMM_SELF, nullptr);
+  EXPECT_EQ(b.cfd_trim_solutions, 0);
+  ASSERT_EQ(b.history.rows(), straight.history.rows());
+  const double worst = largest_difference(straight.history, b.history);
+  std::printf("CFD-trimmed transpiration restart: largest relative difference %.3e\n", worst);
+  EXPECT_LE(worst, 1e-12);
+}
+
 // The run file's aircraft through run_coupled: the example fighter's surfaces on this mesh (which
 // has none of their markers) fall back to the increments, said in the note and the history; asked
 // for explicitly, transpiration stops before any CFD with the run file, the key and the first
