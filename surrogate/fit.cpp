@@ -367,18 +367,9 @@ CoefficientFitSummary fit_group(SurrogateModel& model, const std::vector<std::si
   const bool constant = std::all_of(group.begin(), group.end(),
                                     [&](std::size_t t) { return model.terms()[t].axes.empty(); });
   if (constant) {
-    std::vector<double> alphas, machs;
-    for (const Row& r : rows) {
-      alphas.push_back(r.input.alpha_rad);
-      machs.push_back(r.input.mach);
-    }
-    alphas = distinct_values(alphas);
-    machs = distinct_values(machs);
-    s.note =
-        alphas.size() == 1 && machs.size() == 1
-            ? fmt::format("constant over alpha and Mach: measured at alpha {:g} deg, M {:g} only",
-                          alphas.front() / units::deg, machs.front())
-            : "constant (no axes)";
+    std::vector<AeroInput> inputs;
+    for (const Row& r : rows) inputs.push_back(r.input);
+    s.note = constant_term_note(inputs);
   }
   double sum2 = 0;
   for (const Row& r : rows) {
@@ -495,6 +486,21 @@ SurrogateModel fit_model(const ModelSpec& spec, const Dataset& data, const FitOp
   out.mirror = mirror_asymmetry(data.points);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return model;
+}
+
+std::string constant_term_note(const std::vector<AeroInput>& inputs) {
+  std::vector<double> alphas, machs;
+  for (const AeroInput& in : inputs) {
+    alphas.push_back(in.alpha_rad);
+    machs.push_back(in.mach);
+  }
+  alphas = distinct_values(alphas);
+  machs = distinct_values(machs);
+  if (alphas.size() == 1 && machs.size() == 1) {
+    return fmt::format("constant over alpha and Mach: measured at alpha {:g} deg, M {:g} only",
+                       alphas.front() / units::deg, machs.front());
+  }
+  return "constant (no axes)";
 }
 
 std::string relative_error_text(const CoefficientFitSummary& s) {

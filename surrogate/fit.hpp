@@ -115,6 +115,10 @@ struct CoefficientFitSummary {
 // (a percentage of a zero range would read as a perfect fit whatever the RMS).
 std::string relative_error_text(const CoefficientFitSummary& s);
 
+// The summary note of a term fitted as a constant (no axes) to rows at `inputs`: "constant over
+// alpha and Mach: measured at alpha 2 deg, M 0.6 only" when they are one condition.
+std::string constant_term_note(const std::vector<AeroInput>& inputs);
+
 // How far static data depart from the mirror symmetry of a symmetric configuration: over the
 // pairs of points that are each other's mirror image (beta, p_hat, r_hat, aileron, rudder
 // negated, the other inputs equal), the largest |C(x) - s C(M x)| per coefficient, s = -1 for

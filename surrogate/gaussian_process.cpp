@@ -766,6 +766,12 @@ GpPart gp_fit_part(const ModelSpec& spec, const std::vector<const TermSpec*>& gr
   summary.lowest = lo;
   summary.highest = hi;
   summary.iterations = p.iterations;
+  if (std::all_of(p.terms.begin(), p.terms.end(),
+                  [](const GpTerm& t) { return t.inputs.empty(); })) {
+    std::vector<AeroInput> inputs;
+    for (const GpRow& r : rows) inputs.push_back(r.input);
+    summary.note = constant_term_note(inputs);
+  }
   double sum2 = 0;
   const GaussianProcessModel single(options.kernel, {p}, {});
   for (const GpRow& r : rows) {

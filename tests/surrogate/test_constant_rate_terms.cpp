@@ -145,7 +145,17 @@ TEST(ConstantRateTerms, AGaussianProcessOfOneDerivativeIsThatConstant) {
   const Dataset d = crt_data();
   ModelSpec spec = automatic_spec(d, {}, true);
   spec.family = ModelFamily::gaussian_process;
-  const GaussianProcessModel gp = fit_gaussian_process(spec, d, GpOptions{});
+  FitSummary summary;
+  const GaussianProcessModel gp = fit_gaussian_process(spec, d, GpOptions{}, &summary);
+  bool found = false;
+  for (const CoefficientFitSummary& p : summary.parts) {
+    if (p.name != "Cm_q_hat") continue;
+    found = true;
+    EXPECT_EQ(p.note, "constant over alpha and Mach: measured at alpha 2 deg, M 0.6 only");
+    EXPECT_EQ(relative_error_text(p).rfind("single value -16.376, RMS ", 0), 0u)
+        << relative_error_text(p);
+  }
+  EXPECT_TRUE(found);
   for (double a_deg : {0.5, 2.0, 5.0}) {
     AeroJacobian j;
     gp.evaluate(crt_at(a_deg, 1.0), j);
