@@ -54,4 +54,42 @@ std::int64_t mesh_node_count(const std::filesystem::path& path) {
   return count;
 }
 
+std::optional<std::set<std::string>> mesh_marker_names(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  const std::string ext = path.extension().string();
+  std::set<std::string> names;
+  std::string line;
+  if (ext == ".msh") {
+    // "$PhysicalNames", a count, then `dim tag "name"` lines; it precedes the nodes.
+    while (std::getline(in, line)) {
+      if (line.rfind("$Nodes", 0) == 0) break;
+      if (line.rfind("$PhysicalNames", 0) != 0) continue;
+      while (std::getline(in, line) && line.rfind("$EndPhysicalNames", 0) != 0) {
+        const auto open = line.find('"');
+        const auto close = line.rfind('"');
+        if (open != std::string::npos && close > open) {
+          names.insert(line.substr(open + 1, close - open - 1));
+        }
+      }
+      return names;
+    }
+    return std::nullopt;
+  }
+  if (ext == ".ugrid") return std::nullopt;
+  // SU2: "MARKER_TAG= name" after the elements and points, one per marker.
+  bool any = false;
+  while (std::getline(in, line)) {
+    const auto at = line.find("MARKER_TAG=");
+    if (at == std::string::npos) continue;
+    std::istringstream value(line.substr(at + 11));
+    std::string name;
+    value >> name;
+    if (!name.empty()) names.insert(name);
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  return names;
+}
+
 }  // namespace vft::campaigns

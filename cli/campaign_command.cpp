@@ -22,6 +22,7 @@
 #include "campaigns/cost_model.hpp"
 #include "campaigns/database_state.hpp"
 #include "campaigns/local_executor.hpp"
+#include "campaigns/mesh_header.hpp"
 #include "campaigns/shell_quote.hpp"
 #include "campaigns/slurm_script.hpp"
 #include "campaigns/subprocess.hpp"
@@ -30,7 +31,6 @@
 #include "core/atmosphere.hpp"
 #include "core/version.hpp"
 #include "db/result_shard.hpp"
-#include "solver/mesh/read_mesh.hpp"
 #include "sweeps/static_sweep.hpp"
 
 namespace vft::cli {
@@ -91,18 +91,10 @@ std::array<double, 3> body_to_mesh(const CampaignSpec& spec, const Eigen::Vector
 // names it, so a misspelt entry cannot pass unseen. A mesh that cannot be read keeps every entry:
 // the solver then reports the mesh's own error, as for any case.
 bool mesh_has_marker(const fs::path& mesh_file, const std::string& marker) {
-  // One task reads a mesh once; nullopt: the mesh could not be read.
+  // A task scans a mesh's header once; nullopt: the file does not name its markers.
   static std::map<fs::path, std::optional<std::set<std::string>>> markers_of;
   auto [it, added] = markers_of.try_emplace(mesh_file);
-  if (added) {
-    try {
-      std::set<std::string> names;
-      for (const auto& m : solver::read_mesh(mesh_file).markers) names.insert(m.name);
-      it->second = std::move(names);
-    } catch (const std::exception&) {
-      it->second = std::nullopt;
-    }
-  }
+  if (added) it->second = mesh_marker_names(mesh_file);
   return !it->second || it->second->contains(marker);
 }
 
@@ -172,12 +164,16 @@ void write_solver_case_file(const CampaignSpec& spec, const Case& c, const fs::p
 }
 
 // The coupled-run file of a coupled case (sweeps/coupled_run_file.hpp, docs/coupled.md) from
-// the sweep's keys as the case identity holds them; the coupling keeps its defaults.
-void write_coupled_run_file(const Case& c, const fs::path& file) {
+// the sweep's keys as the case identity holds them; the coupling keeps its defaults. The aircraft
+// file goes with it: its control surfaces whose markers the mesh has then move in the CFD flow by
+// transpiration (docs/coupled.md, `control_surfaces = "auto"`); a mesh without them (a stand-in)
+// flies on the fast model's control increments, as the run's output says.
+void write_coupled_run_file(const CampaignSpec& spec, const Case& c, const fs::path& file) {
   const auto& m = c.shard_case.motion;
   toml::table flight{{"mach", c.mach},
                      {"altitude_m", c.altitude_m},
-                     {"maneuver", m.at("maneuver").get<std::string>()}};
+                     {"maneuver", m.at("maneuver").get<std::string>()},
+                     {"aircraft", spec.aircraft_file.string()}};
   if (const auto flcs = m.at("flcs").get<std::string>(); !flcs.empty()) flight.insert("flcs", flcs);
   if (m.contains("parameters")) {
     toml::table parameters;
@@ -241,7 +237,7 @@ db::ResultShard run_case(const CampaignSpec& spec, const Case& c, const WorkDir&
     write_solver_case_file(spec, c, case_file, dir / "output", warm_from);
     std::vector<std::string> extra;  // a coupled case flies: its coupled-run file
     if (c.kind == SweepKind::coupled) {
-      write_coupled_run_file(c, dir / "coupled.toml");
+      write_coupled_run_file(spec, c, dir / "coupled.toml");
       extra = {"--coupled", (dir / "coupled.toml").string()};
     } else if (c.kind == SweepKind::prescribed_maneuver) {
       write_maneuver_file(spec.sweeps.at(c.sweep), dir / "maneuver.toml");

@@ -33,6 +33,7 @@ namespace geo = solver::geometry;
 struct MeshOptions {
   std::string aircraft;
   std::string config = "clean";
+  std::vector<std::string> stores;  // STATION=STORE[@FUEL] entries: a loadout not in the file
   std::vector<std::string> deflections;
   bool picture = true;
   std::string onera_m6;
@@ -123,9 +124,26 @@ std::pair<std::string, double> parse_deflection(const std::string& text) {
 
 geo::MeshResult mesh_aircraft(const MeshOptions& o, geo::MeshLevel level,
                               const geo::MeshOutputOptions& output) {
-  const AircraftDefinition aircraft = read_aircraft_file(o.aircraft);
+  AircraftDefinition aircraft = read_aircraft_file(o.aircraft);
   geo::AircraftMeshRequest request;
   request.loadout = o.config;
+  if (!o.stores.empty()) {
+    // A loadout given store by store (as campaigns' and the screening's `stores = [...]`): named by
+    // its entries, so the mesh says what it carries; the mesh's input hash depends on the placed
+    // stores only, so it is the same mesh as a named loadout with the same stores.
+    Loadout l;
+    l.name.clear();
+    for (const auto& text : o.stores) {
+      try {
+        l.stores.push_back(parse_store_load(text));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(fmt::format("--stores '{}': {}", text, e.what()));
+      }
+      l.name += (l.name.empty() ? "" : ",") + text;
+    }
+    aircraft.loadouts[l.name] = l;
+    request.loadout = l.name;
+  }
   request.level = level;
   for (const auto& entry : o.deflections) {
     const auto [surface, deg] = parse_deflection(entry);
@@ -205,7 +223,13 @@ void register_mesh_command(CLI::App& app) {
       "STEP/IGES body");
   cmd->add_option("aircraft", opt->aircraft,
                   "Aircraft file with [geometry] tables (examples/aircraft/generic_fighter.toml)");
-  cmd->add_option("--config", opt->config, "Aircraft: the loadout to mesh")->capture_default_str();
+  auto* config = cmd->add_option("--config", opt->config, "Aircraft: the loadout to mesh")
+                     ->capture_default_str();
+  cmd->add_option("--stores", opt->stores,
+                  "Aircraft: the stores to mesh instead of a named loadout, STATION=STORE[@FUEL] "
+                  "comma-separated (4=tank_370gal@1,9=aim9), as campaigns' stores = [...]")
+      ->delimiter(',')
+      ->excludes(config);
   cmd->add_option("--deflection", opt->deflections,
                   "Aircraft: SURFACE=DEG static deflections, comma-separated (flaperon_left=10, "
                   "htail=-5, rudder=5)")

@@ -107,6 +107,34 @@ scr::ScreeningModels load_models(const scr::ScreeningSpec& spec) {
   return m;
 }
 
+// The meshes of a rerun campaign with [rerun] mesh_level: one `vft mesh --stores` line each, by
+// the vft that screened, skipping a mesh already made (the mesher is deterministic: the same
+// stores give the same mesh), so the script can be run again after an interruption.
+void write_rerun_mesh_script(const fs::path& path, const scr::ScreeningSpec& spec,
+                             const std::vector<scr::RerunMesh>& meshes) {
+  using campaigns::shell_quote;
+  const std::string vft = shell_quote(fs::read_symlink("/proc/self/exe").string());
+  std::string s = fmt::format(
+      "#!/usr/bin/env bash\n# The meshes of rerun_campaign.toml, written by `vft screen` from {}.\n"
+      "set -euo pipefail\n",
+      spec.source.string());
+  for (const auto& m : meshes) {
+    fs::path msh = m.file;
+    msh.replace_extension(".msh");
+    const std::string what =
+        m.stores.empty() ? "--config clean"
+                         : "--stores " + shell_quote(fmt::format("{}", fmt::join(m.stores, ",")));
+    s += fmt::format(
+        "# {}\nif [[ ! -f {} ]]; then\n  {} mesh {} {} --level {} --no-picture -o {}\nfi\n",
+        m.configuration, shell_quote(m.file.string()), vft,
+        shell_quote(spec.aircraft_file.string()), what, spec.rerun.mesh_level,
+        shell_quote(msh.string()));
+  }
+  scr::write_text_file(path, s);
+  fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                  fs::perm_options::add);
+}
+
 void run_screen(const ScreenOptions& o) {
   scr::ScreeningSpec spec = scr::read_loadout_matrix_file(o.file);
   if (o.max_loadouts > 0 && spec.loadouts.size() > o.max_loadouts) {
@@ -159,13 +187,19 @@ void run_screen(const ScreenOptions& o) {
   std::string campaign_note;
   if (cases.empty()) {
     campaign_note = "no rerun campaign: nothing flagged that can be rerun";
-  } else if (spec.rerun.mesh_file.empty()) {
-    campaign_note = "no rerun campaign: the file has no [rerun] mesh_file";
+  } else if (spec.rerun.mesh_file.empty() && spec.rerun.mesh_level.empty()) {
+    campaign_note = "no rerun campaign: the file has no [rerun] mesh_file or mesh_level";
   } else {
     scr::write_text_file(out / "rerun_campaign.toml",
                          scr::rerun_campaign_text(spec, results, out / "rerun.campaign"));
     campaign_note = fmt::format("rerun campaign: {} (check it with `vft campaign plan`)",
                                 (out / "rerun_campaign.toml").string());
+    const auto meshes = scr::rerun_meshes(spec, results, out / "rerun.campaign");
+    if (!meshes.empty()) {
+      write_rerun_mesh_script(out / "rerun_meshes.sh", spec, meshes);
+      campaign_note += fmt::format("; its {} mesh(es) first: bash {}", meshes.size(),
+                                   (out / "rerun_meshes.sh").string());
+    }
   }
 
   std::cout << fmt::format("{} of {} loadout/condition results flagged\n", flagged, tasks);

@@ -11,6 +11,7 @@
 #include "flightsim/f16_models.hpp"
 #include "flightsim/flcs/flight_control_system.hpp"
 #include "flightsim/pilot/pilot_model.hpp"
+#include "flightsim/screening/json_text.hpp"
 #include "flightsim/screening/loadout_enumeration.hpp"
 
 namespace vft::flightsim::screening {
@@ -264,9 +265,22 @@ void lm_read_rerun(const TomlTable& root, ScreeningSpec& spec, const fs::path& b
   spec.rerun.database.clear();
   if (!t) return;
   if (t->contains("database")) spec.rerun.database = lm_resolve(base, t->string("database"));
+  if (t->contains("mesh_file") && t->contains("mesh_level")) {
+    throw t->error("mesh_level",
+                   "expected either 'mesh_file' (one mesh for every configuration) or "
+                   "'mesh_level' (each configuration meshed with its own stores), not both");
+  }
   if (t->contains("mesh_file")) {
     spec.rerun.mesh_file = lm_existing_file(*t, "mesh_file", base, "mesh file");
   }
+  if (t->contains("mesh_level")) {
+    spec.rerun.mesh_level = t->choice("mesh_level", {"coarse", "medium", "fine"});
+  }
+  spec.rerun.max_cases =
+      static_cast<int>(t->integer_or("max_cases", 0, NumberBounds::closed(0, 1e6)));
+  spec.rerun.max_duration_s = t->number_or("max_duration_s", 0.0, NumberBounds::closed(0, 3600));
+  spec.rerun.ranks_per_case =
+      static_cast<int>(t->integer_or("ranks_per_case", 0, NumberBounds::closed(0, 100000)));
   spec.rerun.mesh_axes =
       t->choice_or("mesh_axes", {"body", "x_aft_z_up", "x_aft_y_up"}, spec.rerun.mesh_axes);
   if (auto m = t->optional_table("markers")) {
@@ -277,6 +291,28 @@ void lm_read_rerun(const TomlTable& root, ScreeningSpec& spec, const fs::path& b
     }
   }
   spec.rerun.flcs = t->choice_or("flcs", {"f16", "lqr", "none"}, spec.flcs);
+  if (auto sv = t->optional_table("solver")) {
+    // Typed here so a wrong one is this file's error; the campaign checks the values again.
+    for (const auto& k : sv->keys()) {
+      std::string v;
+      if (k == "limiter" || k == "linear_operator" || k == "flux") {
+        v = json_string(sv->string(k));
+      } else if (k == "freeze_limiter_after" || k == "max_iterations" || k == "order") {
+        v = std::to_string(sv->integer(k));
+      } else if (k == "cfl_start" || k == "cfl_max" || k == "residual_drop_orders") {
+        v = fmt::format("{:.17g}", sv->number(k, NumberBounds::positive()));
+        if (v.find_first_of(".e") == std::string::npos) v += ".0";
+      } else if (k == "warm_start") {
+        v = sv->boolean(k) ? "true" : "false";
+      } else {
+        throw sv->error(k,
+                        "expected a campaign [solver] key: flux, order, limiter, "
+                        "freeze_limiter_after, linear_operator, cfl_start, cfl_max, "
+                        "max_iterations, residual_drop_orders or warm_start");
+      }
+      spec.rerun.solver.emplace_back(k, v);
+    }
+  }
 }
 
 void lm_read_simulation(const TomlTable& root, ScreeningSpec& spec) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
@@ -64,12 +65,73 @@ std::vector<RerunCase> rerun_cases(const ScreeningSpec& spec, const ScreeningRes
   return out;
 }
 
+std::vector<RerunSweep> rerun_sweeps(const ScreeningSpec& spec, const ScreeningResults& results) {
+  std::vector<RerunSweep> out;
+  // Two maneuvers of the screening that differ only in label would be the same coupled case
+  // (the campaign refuses duplicates): each is written once.
+  std::set<std::tuple<std::size_t, std::string, std::map<std::string, double>, double>> written;
+  for (const auto& c : rerun_cases(spec, results)) {
+    for (const std::size_t m : c.maneuvers) {
+      const ManeuverSpec& ms = spec.maneuvers[m];
+      if (written.insert({c.task, ms.name, ms.params, ms.duration_s}).second) {
+        out.push_back({c.task, m});
+      }
+    }
+  }
+  if (spec.rerun.max_cases > 0 && out.size() > static_cast<std::size_t>(spec.rerun.max_cases)) {
+    // The highest risks first: the condition's, then the maneuver's; ties keep the screening's
+    // order, so the choice is deterministic.
+    std::stable_sort(out.begin(), out.end(), [&](const RerunSweep& a, const RerunSweep& b) {
+      const ConditionResult& ra = results.conditions[a.task];
+      const ConditionResult& rb = results.conditions[b.task];
+      if (ra.risk != rb.risk) return ra.risk > rb.risk;
+      return ra.maneuvers[a.maneuver].risk > rb.maneuvers[b.maneuver].risk;
+    });
+    out.resize(static_cast<std::size_t>(spec.rerun.max_cases));
+  }
+  return out;
+}
+
+std::vector<RerunMesh> rerun_meshes(const ScreeningSpec& spec, const ScreeningResults& results,
+                                    const std::filesystem::path& work_dir) {
+  std::vector<RerunMesh> out;
+  if (spec.rerun.mesh_level.empty()) return out;
+  // One configuration per loadout of the kept sweeps, in loadout order.
+  std::set<std::size_t> loadouts;
+  for (const auto& c : rerun_sweeps(spec, results))
+    loadouts.insert(results.conditions[c.task].loadout);
+  std::set<std::string> used;
+  for (const std::size_t l : loadouts) {
+    const Loadout& lo = spec.loadouts[l].loadout;
+    RerunMesh m;
+    m.configuration = lo.name;
+    for (const auto& st : lo.stores) {
+      m.stores.push_back(fmt::format("{}={}@{}", st.station, st.store, st.fuel_fraction));
+    }
+    // A file name from the loadout's name: letters, digits, '.', '-' kept, the rest '_'; a
+    // number appended where two names would give the same file.
+    std::string stem;
+    for (const char ch : lo.name) {
+      stem += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-') ? ch : '_';
+    }
+    std::string unique = stem;
+    for (int k = 2; !used.insert(unique).second; ++k) unique = fmt::format("{}_{}", stem, k);
+    m.file = work_dir.parent_path() / "rerun_meshes" /
+             fmt::format("{}_{}.su2", unique, spec.rerun.mesh_level);
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
 std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResults& results,
                                 const std::filesystem::path& work_dir) {
-  if (spec.rerun.mesh_file.empty()) {
-    throw std::invalid_argument("no [rerun] mesh_file: the rerun campaign needs a mesh");
+  const bool per_loadout = !spec.rerun.mesh_level.empty();
+  if (spec.rerun.mesh_file.empty() && !per_loadout) {
+    throw std::invalid_argument(
+        "no [rerun] mesh_file or mesh_level: the rerun campaign needs a mesh");
   }
-  const std::vector<RerunCase> cases = rerun_cases(spec, results);
+  const std::vector<RerunSweep> sweeps = rerun_sweeps(spec, results);
+  const std::vector<RerunMesh> meshes = rerun_meshes(spec, results, work_dir);
   // Without `[rerun] database`, the campaign's database sits with its run state, in the
   // screening's output folder (work_dir's parent).
   const std::filesystem::path database = spec.rerun.database.empty()
@@ -79,15 +141,31 @@ std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResult
       "# Rerun campaign written by `vft screen` from {}: coupled CFD runs (kind \"coupled\") of\n"
       "# the flagged loadouts, for the maneuvers that flagged them, at the conditions where they\n"
       "# flagged, started from the screening's trim (alpha, throttle). Check it with\n"
-      "# `vft campaign plan`; docs/screening.md explains how the cases were chosen.\n\n",
+      "# `vft campaign plan`; docs/screening.md explains how the cases were chosen.\n",
       spec.source.filename().string());
+  if (spec.rerun.max_cases > 0) {
+    s += fmt::format("# [rerun] max_cases = {}: the {} highest-risk case(s) only.\n",
+                     spec.rerun.max_cases, sweeps.size());
+  }
+  if (per_loadout) {
+    s += fmt::format(
+        "# Each configuration flies on its own {} mesh of the aircraft with its stores: make them\n"
+        "# first with rerun_meshes.sh beside this file (one `vft mesh --stores` each).\n",
+        spec.rerun.mesh_level);
+  }
+  s += "\n";
   s += fmt::format("[campaign]\nname = {}\naircraft = {}\ndatabase = {}\nwork_dir = {}\n\n",
                    rerun_toml_string(spec.name + "_rerun"),
                    rerun_toml_string(spec.aircraft_file.string()),
                    rerun_toml_string(database.string()), rerun_toml_string(work_dir.string()));
-  s += fmt::format("[mesh]\nfile = {}\naxes = {}\n",
-                   rerun_toml_string(spec.rerun.mesh_file.string()),
-                   rerun_toml_string(spec.rerun.mesh_axes));
+  if (per_loadout) {
+    s += fmt::format("[mesh]\nlevel = {}\naxes = {}\n", rerun_toml_string(spec.rerun.mesh_level),
+                     rerun_toml_string(spec.rerun.mesh_axes));
+  } else {
+    s += fmt::format("[mesh]\nfile = {}\naxes = {}\n",
+                     rerun_toml_string(spec.rerun.mesh_file.string()),
+                     rerun_toml_string(spec.rerun.mesh_axes));
+  }
   if (!spec.rerun.markers.empty()) {
     std::vector<std::string> m;
     for (const auto& [k, v] : spec.rerun.markers) {
@@ -96,9 +174,18 @@ std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResult
     s += fmt::format("markers = {{ {} }}\n", fmt::join(m, ", "));
   }
   s += "\n";
-  // One configuration per flagged loadout, in loadout order.
+  if (spec.rerun.ranks_per_case > 0) {
+    s += fmt::format("[resources]\nranks_per_case = {}\n\n", spec.rerun.ranks_per_case);
+  }
+  if (!spec.rerun.solver.empty()) {
+    s += "[solver]\n";
+    for (const auto& [k, v] : spec.rerun.solver) s += fmt::format("{} = {}\n", k, v);
+    s += "\n";
+  }
+  // One configuration per loadout of the kept sweeps, in loadout order.
   std::set<std::size_t> loadouts;
-  for (const auto& c : cases) loadouts.insert(results.conditions[c.task].loadout);
+  for (const auto& c : sweeps) loadouts.insert(results.conditions[c.task].loadout);
+  std::size_t mesh_index = 0;
   for (const std::size_t l : loadouts) {
     const Loadout& lo = spec.loadouts[l].loadout;
     std::vector<std::string> stores;
@@ -108,39 +195,42 @@ std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResult
     }
     s += fmt::format("[[configurations]]\nname = {}\nstores = [{}]\n", rerun_toml_string(lo.name),
                      fmt::join(stores, ", "));
+    if (per_loadout) {
+      s += fmt::format("mesh_file = {}\n", rerun_toml_string(meshes[mesh_index++].file.string()));
+    }
     s += fmt::format("# store increments: {}\n\n", results.loadouts[l].increment_basis);
   }
-  // Two maneuvers of the screening that differ only in label would be the same coupled case
-  // (the campaign refuses duplicates): each is written once.
-  std::set<std::tuple<std::size_t, std::string, std::map<std::string, double>, double>> written;
-  for (const auto& c : cases) {
+  for (const auto& c : sweeps) {
     const ConditionResult& r = results.conditions[c.task];
     const CriterionResult& w = r.criteria[r.worst];
-    for (const std::size_t m : c.maneuvers) {
-      const ManeuverSpec& ms = spec.maneuvers[m];
-      if (!written.insert({c.task, ms.name, ms.params, ms.duration_s}).second) continue;
-      std::vector<std::string> params;
-      for (const auto& [k, v] : ms.params)
-        params.push_back(fmt::format("{} = {}", k, rerun_toml_number(v)));
-      s += fmt::format(
-          "# {} at Mach {}, {} m: risk {:.3f} ({}{}, margin {:.4g} {}); maneuver '{}' risk "
-          "{:.3f}\n",
-          spec.loadouts[r.loadout].loadout.name, r.mach, r.altitude_m, r.risk, w.name,
-          w.maneuver.empty() ? "" : " in " + w.maneuver, w.margin, w.unit, ms.label,
-          r.maneuvers[m].risk);
-      s += fmt::format(
-          "[[sweeps]]\nkind = \"coupled\"\nconfigurations = [{}]\nmach = {}\naltitude_m = {}\n"
-          "maneuver = {}\nflcs = {}\nthrottle = {}\nduration_s = {}\nalpha_deg = {}\n",
-          rerun_toml_string(spec.loadouts[r.loadout].loadout.name), rerun_toml_number(r.mach),
-          rerun_toml_number(r.altitude_m), rerun_toml_string(ms.name),
-          rerun_toml_string(spec.rerun.flcs),
-          rerun_toml_number(std::clamp(r.trim_throttle, 0.0, 1.0)),
-          rerun_toml_number(ms.duration_s), rerun_toml_number(r.trim_alpha_rad / units::deg));
-      if (!params.empty()) {
-        s += fmt::format("maneuver_parameters = {{ {} }}\n", fmt::join(params, ", "));
-      }
-      s += "\n";
+    const ManeuverSpec& ms = spec.maneuvers[c.maneuver];
+    std::vector<std::string> params;
+    for (const auto& [k, v] : ms.params)
+      params.push_back(fmt::format("{} = {}", k, rerun_toml_number(v)));
+    s += fmt::format(
+        "# {} at Mach {}, {} m: risk {:.3f} ({}{}, margin {:.4g} {}); maneuver '{}' risk "
+        "{:.3f}\n",
+        spec.loadouts[r.loadout].loadout.name, r.mach, r.altitude_m, r.risk, w.name,
+        w.maneuver.empty() ? "" : " in " + w.maneuver, w.margin, w.unit, ms.label,
+        r.maneuvers[c.maneuver].risk);
+    double duration = ms.duration_s;
+    if (spec.rerun.max_duration_s > 0 && duration > spec.rerun.max_duration_s) {
+      duration = spec.rerun.max_duration_s;
+      s += fmt::format("# the first {} s of the {} s maneuver ([rerun] max_duration_s)\n", duration,
+                       ms.duration_s);
     }
+    s += fmt::format(
+        "[[sweeps]]\nkind = \"coupled\"\nconfigurations = [{}]\nmach = {}\naltitude_m = {}\n"
+        "maneuver = {}\nflcs = {}\nthrottle = {}\nduration_s = {}\nalpha_deg = {}\n",
+        rerun_toml_string(spec.loadouts[r.loadout].loadout.name), rerun_toml_number(r.mach),
+        rerun_toml_number(r.altitude_m), rerun_toml_string(ms.name),
+        rerun_toml_string(spec.rerun.flcs),
+        rerun_toml_number(std::clamp(r.trim_throttle, 0.0, 1.0)), rerun_toml_number(duration),
+        rerun_toml_number(r.trim_alpha_rad / units::deg));
+    if (!params.empty()) {
+      s += fmt::format("maneuver_parameters = {{ {} }}\n", fmt::join(params, ", "));
+    }
+    s += "\n";
   }
   for (const auto& r : results.conditions) {
     if (r.flagged && !r.trimmed) {
@@ -148,7 +238,7 @@ std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResult
                        spec.loadouts[r.loadout].loadout.name, r.mach, r.altitude_m, r.trim_message);
     }
   }
-  if (cases.empty()) s += "# no loadout was flagged: nothing to rerun\n";
+  if (sweeps.empty()) s += "# no loadout was flagged: nothing to rerun\n";
   return s;
 }
 

@@ -22,8 +22,27 @@ struct RerunCase {
 
 std::vector<RerunCase> rerun_cases(const ScreeningSpec& spec, const ScreeningResults& results);
 
+// The coupled sweeps the campaign gets: one per flagged condition and maneuver (the same maneuver
+// twice under two labels once), the `[rerun] max_cases` highest risks only when that is set.
+struct RerunSweep {
+  std::size_t task = 0;      // index into results.conditions
+  std::size_t maneuver = 0;  // index into the spec's maneuvers
+};
+std::vector<RerunSweep> rerun_sweeps(const ScreeningSpec& spec, const ScreeningResults& results);
+
+// With `[rerun] mesh_level`: the mesh each configuration of the campaign flies on, to be made by
+// `vft mesh AIRCRAFT --stores ... --level L -o file` (a .su2 beside the .msh it writes), in the
+// folder rerun_meshes/ beside `work_dir`. Empty without mesh_level.
+struct RerunMesh {
+  std::string configuration;        // the loadout's name
+  std::vector<std::string> stores;  // STATION=STORE@FUEL, empty for the clean aircraft
+  std::filesystem::path file;       // the .su2 the campaign names
+};
+std::vector<RerunMesh> rerun_meshes(const ScreeningSpec& spec, const ScreeningResults& results,
+                                    const std::filesystem::path& work_dir);
+
 // The campaign file's text; `work_dir` is where the campaign keeps its run state. Requires
-// spec.rerun.mesh_file (std::invalid_argument otherwise).
+// spec.rerun.mesh_file or mesh_level (std::invalid_argument otherwise).
 std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResults& results,
                                 const std::filesystem::path& work_dir);
 

@@ -72,10 +72,19 @@ struct FlagOptions {
 
 struct RerunOptions {
   std::filesystem::path database;   // absolute; empty: <name>.db in the output folder
-  std::filesystem::path mesh_file;  // absolute; empty: no campaign written
+  std::filesystem::path mesh_file;  // absolute; one mesh for every configuration (a stand-in)
+  // Or: each configuration meshed from the aircraft file with its own stores at this level
+  // ("coarse" | "medium" | "fine"; `vft mesh --stores`); empty: mesh_file. Neither: no campaign.
+  std::string mesh_level;
+  int max_cases = 0;          // the highest-risk coupled cases only; 0: every one
+  double max_duration_s = 0;  // each maneuver cut to at most this long; 0: as screened
+  int ranks_per_case = 0;     // the campaign's [resources] ranks_per_case; 0: its default
   std::string mesh_axes = "x_aft_z_up";
   std::map<std::string, std::string> markers;
   std::string flcs = "f16";
+  // `[rerun.solver]`: the campaign's [solver] keys (docs/campaigns.md), each as TOML text, in the
+  // file's order: what converges the real mesh (e.g. the fighter's limiter freeze, Newton-Krylov).
+  std::vector<std::pair<std::string, std::string>> solver;
 };
 
 struct ScreeningSpec {

@@ -48,11 +48,18 @@ const std::vector<ExampleRow>& example_rows() {
        "demo-wt"},
       {"ScreenLoadoutMatrixCoarse",
        {"screening/f16_loadout_matrix.toml"},
-       // Coarse: the first 3 of its 64 loadouts, one strip chart.
+       // Coarse: the first 3 of its 64 loadouts, one strip chart; then its rerun campaign planned
+       // on header stand-ins of the meshes rerun_meshes.sh would make (a fighter mesh is half a
+       // minute; make demo's stage 9 makes it and runs the case).
        {"{vft} screen examples/screening/f16_loadout_matrix.toml -o screen-matrix -j 2 "
-        "--max-loadouts 3 --strip-charts 1"},
-       {{"screen-matrix/summary.csv", 200}, {"screen-matrix/screening.json", 1000}},
-       "of 64 loadouts"},
+        "--max-loadouts 3 --strip-charts 1",
+        "for f in $(grep -o \"'[^']*[.]su2'\" screen-matrix/rerun_meshes.sh | tr -d \"'\"); do "
+        "mkdir -p \"$(dirname \"$f\")\" && printf 'NDIME= 3\\nNPOIN= 23503\\n' > \"$f\"; done",
+        "{vft} campaign plan screen-matrix/rerun_campaign.toml"},
+       {{"screen-matrix/summary.csv", 200},
+        {"screen-matrix/screening.json", 1000},
+        {"screen-matrix/rerun_meshes.sh", 200}},
+       "1 case(s) in 1 task(s)"},
       {"CampaignStaticSweepPlans",
        {"campaigns/static_sweep.toml"},
        // Planned (cases, tasks, cost), not run: 2 configurations x 2 Mach x 7 alpha of solver
@@ -100,11 +107,15 @@ const std::vector<ExampleRow>& example_rows() {
         "--quiet"},
        {{"demo-output/naca0012_m080/coupled.h5", 4096}},
        "coupled run: 2 steps"},
-      {"CoupledCampaignPlans",
+      {"CoupledCampaignRunsTwoSteps",
        {"coupled/campaign_naca_doublet.toml"},
-       // Planned only: its one coupled case is 73 s of CFD (make demo's stage 9 runs it).
-       {"{vft} campaign plan examples/coupled/campaign_naca_doublet.toml"},
-       {},
+       // Run through the campaign (run-task, `vft solve --coupled`, ingest) cut to 2 coupled steps
+       // after a 40-iteration steady start: its full 10 steps are 73 s of CFD on a loaded core.
+       {"sed -i 's/^duration_s = 0.1$/duration_s = 0.02/; s/^max_iterations = 300$/"
+        "max_iterations = 40/' examples/coupled/campaign_naca_doublet.toml",
+        "{vft} campaign run examples/coupled/campaign_naca_doublet.toml -j 1",
+        "{vft} db query --db demo-output/coupled_demo.db --kind coupled"},
+       {{"demo-output/coupled_demo.db", 16384}},
        "coupled"},
       {"ManeuverReplayPitchTwoSteps",
        {"sweeps/pitch_replay.toml", "sweeps/pitch_replay.csv"},

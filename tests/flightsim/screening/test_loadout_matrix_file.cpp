@@ -113,5 +113,46 @@ TEST(LoadoutMatrixFile, DuplicateManeuverNeedsALabel) {
   EXPECT_EQ(parse(text).maneuvers.back().label, "roll_360_again");
 }
 
+TEST(LoadoutMatrixFile, RerunMeshLevelCasesDurationSolverAndRanksRead) {
+  const ScreeningSpec s =
+      parse(matrix_text("list = [ { stores = [] } ]\n",
+                        "\n[rerun]\nmesh_level = \"medium\"\nmax_cases = 2\nmax_duration_s = 0.5\n"
+                        "ranks_per_case = 4\n[rerun.solver]\nlinear_operator = \"newton_krylov\"\n"
+                        "freeze_limiter_after = 60\ncfl_max = 1000\n"));
+  EXPECT_EQ(s.rerun.mesh_level, "medium");
+  EXPECT_TRUE(s.rerun.mesh_file.empty());
+  EXPECT_EQ(s.rerun.max_cases, 2);
+  EXPECT_DOUBLE_EQ(s.rerun.max_duration_s, 0.5);
+  EXPECT_EQ(s.rerun.ranks_per_case, 4);
+  // As TOML text, in the file's order (an integer-valued CFL stays a float for the campaign).
+  const std::vector<std::pair<std::string, std::string>> solver = {
+      {"linear_operator", "\"newton_krylov\""},
+      {"freeze_limiter_after", "60"},
+      {"cfl_max", "1000.0"}};
+  EXPECT_EQ(s.rerun.solver, solver);
+}
+
+TEST(LoadoutMatrixFile, RerunMeshFileAndMeshLevelTogetherAreRefused) {
+  const std::string text = matrix_text(
+      "list = [ { stores = [] } ]\n",
+      "\n[rerun]\nmesh_file = \"" + testing::aircraft_path() + "\"\nmesh_level = \"coarse\"\n");
+  const Where w = error_of(text);
+  EXPECT_EQ(w.key, "rerun.mesh_level");
+  EXPECT_EQ(w.line, line_of(text, "mesh_level"));
+}
+
+TEST(LoadoutMatrixFile, RerunSolverKeyTheCampaignDoesNotKnowNamesIt) {
+  const std::string text = matrix_text("list = [ { stores = [] } ]\n",
+                                       "\n[rerun]\nmesh_level = \"coarse\"\n[rerun.solver]\n"
+                                       "lmiter = \"none\"\n");
+  const Where w = error_of(text);
+  EXPECT_EQ(w.key, "rerun.solver.lmiter");
+  EXPECT_EQ(w.line, line_of(text, "lmiter"));
+  EXPECT_EQ(error_of(matrix_text("list = [ { stores = [] } ]\n",
+                                 "\n[rerun]\nmesh_level = \"coarse\"\nmax_cases = -1\n"))
+                .key,
+            "rerun.max_cases");
+}
+
 }  // namespace
 }  // namespace vft::flightsim::screening

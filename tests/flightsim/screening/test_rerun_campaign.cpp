@@ -87,5 +87,60 @@ TEST(RerunCampaign, ChoosesTheManeuversThatFlagged) {
   EXPECT_THROW((void)rerun_campaign_text(spec, res, "/tmp/work"), std::invalid_argument);
 }
 
+// [rerun] max_cases keeps the highest risks (the condition's, then the maneuver's); mesh_level
+// gives each configuration its own mesh of its stores; max_duration_s cuts the maneuvers;
+// ranks_per_case and [rerun.solver] reach the campaign's [resources] and [solver].
+TEST(RerunCampaign, TopCasesOnTheirOwnMeshesCutShort) {
+  ScreeningSpec spec = three_maneuvers();
+  spec.loadouts.push_back(spec.loadouts.front());
+  spec.loadouts.back().loadout.name = "4=tank_370gal@1";
+  spec.loadouts.back().loadout.stores = {{"4", "tank_370gal", 1.0}};
+  ScreeningResults res;
+  res.loadouts.resize(2);
+  double alpha[3] = {8, 5, 27};
+  double low[3] = {1.1, 0.2, 0.3}, high[3] = {1.2, 1.5, 1.9};
+  res.conditions.push_back(flown(alpha, low));  // clean: risk 1.1 (its doublet)
+  res.conditions.back().risk = 1.1;
+  res.conditions.push_back(flown(alpha, high));  // the tank: risk 1.9 (roll 1.5, turn 1.9)
+  res.conditions.back().risk = 1.9;
+  res.conditions.back().loadout = 1;
+  spec.rerun.mesh_level = "coarse";
+  spec.rerun.max_cases = 1;
+  spec.rerun.max_duration_s = 0.3;
+  spec.rerun.ranks_per_case = 2;
+  spec.rerun.solver = {{"linear_operator", "\"newton_krylov\""}};
+
+  const auto sweeps = rerun_sweeps(spec, res);
+  ASSERT_EQ(sweeps.size(), 1u);
+  EXPECT_EQ(sweeps[0].task, 1u);
+  EXPECT_EQ(sweeps[0].maneuver, 2u);  // the wind-up turn, 1.9
+  const auto meshes = rerun_meshes(spec, res, "/out/rerun.campaign");
+  ASSERT_EQ(meshes.size(), 1u);
+  EXPECT_EQ(meshes[0].configuration, "4=tank_370gal@1");
+  EXPECT_EQ(meshes[0].stores, std::vector<std::string>{"4=tank_370gal@1"});
+  EXPECT_EQ(meshes[0].file, "/out/rerun_meshes/4_tank_370gal_1_coarse.su2");
+
+  const std::string text = rerun_campaign_text(spec, res, "/out/rerun.campaign");
+  EXPECT_NE(text.find("[mesh]\nlevel = \"coarse\""), std::string::npos) << text;
+  EXPECT_EQ(text.find("\nfile = "), std::string::npos) << text;  // no one mesh for all
+  EXPECT_NE(text.find("mesh_file = \"/out/rerun_meshes/4_tank_370gal_1_coarse.su2\""),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("name = \"clean\""), std::string::npos) << text;  // not in the top 1
+  EXPECT_NE(text.find("maneuver = \"wind_up_turn\""), std::string::npos);
+  EXPECT_EQ(text.find("maneuver = \"roll_360\""), std::string::npos);
+  EXPECT_NE(text.find("duration_s = 0.3\n"), std::string::npos) << text;  // 6 s cut to 0.3
+  EXPECT_NE(text.find("[resources]\nranks_per_case = 2\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("[solver]\nlinear_operator = \"newton_krylov\"\n"), std::string::npos);
+
+  // Without the limits every flagged case stays, each maneuver as long as it was screened.
+  spec.rerun.max_cases = 0;
+  spec.rerun.max_duration_s = 0;
+  EXPECT_EQ(rerun_sweeps(spec, res).size(), 4u);  // clean's doublet, all three of the tank's
+  EXPECT_EQ(rerun_meshes(spec, res, "/out/rerun.campaign").size(), 2u);
+  EXPECT_NE(rerun_campaign_text(spec, res, "/out/rerun.campaign").find("duration_s = 6.0\n"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace vft::flightsim::screening
