@@ -60,13 +60,18 @@ const std::vector<ExampleRow>& example_rows() {
         {"screen-matrix/screening.json", 1000},
         {"screen-matrix/rerun_meshes.sh", 200}},
        "1 case(s) in 1 task(s)"},
-      {"CampaignStaticSweepPlans",
+      {"CampaignStaticSweepRunsCoarse",
        {"campaigns/static_sweep.toml"},
-       // Planned (cases, tasks, cost), not run: 2 configurations x 2 Mach x 7 alpha of solver
-       // runs are past a unit test's minute; demo_small, run below, runs the same path.
-       {"{vft} campaign plan examples/campaigns/static_sweep.toml"},
-       {},
-       "case(s)"},
+       // Planned as written (2 configurations x 2 Mach x 7 alpha: 28 cases), then run cut to
+       // alpha -4, 2, 8 deg and 10 iterations a point (12 cases, warm-started chains, ingested):
+       // the file's 400 iterations a point are minutes of CFD.
+       {"{vft} campaign plan examples/campaigns/static_sweep.toml | grep '28 case(s)'",
+        "sed -i 's/step = 2.0 }/step = 6.0 }/; s/^max_iterations = 400$/max_iterations = 10/' "
+        "examples/campaigns/static_sweep.toml",
+        "{vft} campaign run examples/campaigns/static_sweep.toml -j 2",
+        "{vft} db query --db build/campaigns/static_sweep.db"},
+       {{"build/campaigns/static_sweep.db", 16384}},
+       "(12 rows)"},
       {"CampaignSlurmDynamicSubmitsDryRun",
        {"campaigns/slurm_dynamic.toml", "campaigns/maneuvers/pullup.csv"},
        // The sbatch scripts printed, nothing submitted: the SLURM suite runs real submissions.
