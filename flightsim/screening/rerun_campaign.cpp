@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "core/units.hpp"
+#include "flightsim/pilot/pilot_model.hpp"
 #include "flightsim/screening/json_text.hpp"
 
 namespace vft::flightsim::screening {
@@ -31,6 +32,18 @@ std::string rerun_toml_number(double v) {
 std::string rerun_toml_string(const std::string& s) { return json_string(s); }
 
 bool rerun_is_departure(const std::string& name) { return name == "cn_beta_dyn" || name == "lcdp"; }
+
+// When the maneuver's inputs begin (its start_s, given or the built-in's default); 0 for a
+// maneuver without a start time.
+double maneuver_start_s(const ManeuverSpec& ms) {
+  if (const auto it = ms.params.find("start_s"); it != ms.params.end()) return it->second;
+  for (const auto& info : builtin_maneuvers()) {
+    if (info.name != ms.name) continue;
+    const auto p = info.parameters.find("start_s");
+    return p == info.parameters.end() ? 0.0 : p->second.default_value;
+  }
+  return 0.0;
+}
 
 }  // namespace
 
@@ -204,9 +217,7 @@ std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResult
     const ConditionResult& r = results.conditions[c.task];
     const CriterionResult& w = r.criteria[r.worst];
     const ManeuverSpec& ms = spec.maneuvers[c.maneuver];
-    std::vector<std::string> params;
-    for (const auto& [k, v] : ms.params)
-      params.push_back(fmt::format("{} = {}", k, rerun_toml_number(v)));
+    std::map<std::string, double> maneuver_params = ms.params;
     s += fmt::format(
         "# {} at Mach {}, {} m: risk {:.3f} ({}{}, margin {:.4g} {}); maneuver '{}' risk "
         "{:.3f}\n",
@@ -216,9 +227,18 @@ std::string rerun_campaign_text(const ScreeningSpec& spec, const ScreeningResult
     double duration = ms.duration_s;
     if (spec.rerun.max_duration_s > 0 && duration > spec.rerun.max_duration_s) {
       duration = spec.rerun.max_duration_s;
-      s += fmt::format("# the first {} s of the {} s maneuver ([rerun] max_duration_s)\n", duration,
-                       ms.duration_s);
+      // A cut run keeps the pilot's first inputs, not the trimmed flight before them: the
+      // maneuver starts at once (start_s 0) where it has a start time.
+      const double start = maneuver_start_s(ms);
+      if (start > 0) maneuver_params["start_s"] = 0.0;
+      s += fmt::format(
+          "# the first {} s of the {} s maneuver ([rerun] max_duration_s){}\n", duration,
+          ms.duration_s,
+          start > 0 ? fmt::format(", its inputs from t = 0 (screened from t = {} s)", start) : "");
     }
+    std::vector<std::string> params;
+    for (const auto& [k, v] : maneuver_params)
+      params.push_back(fmt::format("{} = {}", k, rerun_toml_number(v)));
     s += fmt::format(
         "[[sweeps]]\nkind = \"coupled\"\nconfigurations = [{}]\nmach = {}\naltitude_m = {}\n"
         "maneuver = {}\nflcs = {}\nthrottle = {}\nduration_s = {}\nalpha_deg = {}\n",

@@ -136,14 +136,14 @@ const std::vector<ExampleRow>& example_rows() {
        "maneuver replay: 2 steps"},
       {"CampaignDemoFighterPlans",
        {"campaigns/demo_fighter.toml"},
-       // Planned, not run: its 15 fighter cases are minutes of CFD each on 2 cores (make demo's
+       // Planned, not run: its 16 fighter cases are minutes of CFD each on 2 cores (make demo's
        // stage 6 runs them on the meshes of stage 5). Planning reads only a mesh's node count,
        // so the three meshes are header stand-ins here (the coarse clean mesh's NPOIN).
        {"mkdir -p demo-output/fighter && for c in clean two_tanks ferry; do printf 'NDIME= 3\\n"
         "NPOIN= 23503\\n' > demo-output/fighter/fighter_${c}_coarse.su2; done",
         "{vft} campaign plan examples/campaigns/demo_fighter.toml"},
        {},
-       "15 case(s)"},
+       "16 case(s)"},
       {"CampaignDemoSmallRuns",
        {"campaigns/demo_small.toml"},
        // What make demo runs: 3 static points and one 2-cycle oscillation of 8 steps.

@@ -130,6 +130,9 @@ TEST(RerunCampaign, TopCasesOnTheirOwnMeshesCutShort) {
   EXPECT_NE(text.find("maneuver = \"wind_up_turn\""), std::string::npos);
   EXPECT_EQ(text.find("maneuver = \"roll_360\""), std::string::npos);
   EXPECT_NE(text.find("duration_s = 0.3\n"), std::string::npos) << text;  // 6 s cut to 0.3
+  // Cut, the run keeps the pilot's first inputs: the turn starts at once, not after 1 s of trim.
+  EXPECT_NE(text.find("maneuver_parameters = { ramp_s = 3.0, start_s = 0.0 }"), std::string::npos)
+      << text;
   EXPECT_NE(text.find("[resources]\nranks_per_case = 2\n"), std::string::npos) << text;
   EXPECT_NE(text.find("[solver]\nlinear_operator = \"newton_krylov\"\n"), std::string::npos);
 
@@ -138,8 +141,9 @@ TEST(RerunCampaign, TopCasesOnTheirOwnMeshesCutShort) {
   spec.rerun.max_duration_s = 0;
   EXPECT_EQ(rerun_sweeps(spec, res).size(), 4u);  // clean's doublet, all three of the tank's
   EXPECT_EQ(rerun_meshes(spec, res, "/out/rerun.campaign").size(), 2u);
-  EXPECT_NE(rerun_campaign_text(spec, res, "/out/rerun.campaign").find("duration_s = 6.0\n"),
-            std::string::npos);
+  const std::string full = rerun_campaign_text(spec, res, "/out/rerun.campaign");
+  EXPECT_NE(full.find("duration_s = 6.0\n"), std::string::npos);
+  EXPECT_EQ(full.find("start_s"), std::string::npos) << full;
 }
 
 }  // namespace
