@@ -292,9 +292,11 @@ MeshSizing aircraft_sizing(double c, MeshLevel level) {
       z.volume_algorithm = 10;  // HXT: parallel over the Gmsh threads (Delaunay: one thread)
       break;
     case MeshLevel::fine:
-      // Aimed at about 1 M nodes from medium's 158 k (nodes ~ size^-2.5 between the two).
-      z.surface_size_m = 0.014 * c;
-      z.edge_size_m = 0.0045 * c;
+      // About 1 M nodes. 0.014 c / 0.0045 c gave 764,676 (medium's 0.029 c / 0.009 c 157,735:
+      // nodes ~ size^-2.17 between the two, not the -2.5 first assumed); sizes 0.88 times those
+      // for the 1.31 times more nodes.
+      z.surface_size_m = 0.0123 * c;
+      z.edge_size_m = 0.004 * c;
       z.edge_distance_m = 0.006 * c;
       z.edge_blend_m = 0.08 * c;
       z.growth = 0.09;
