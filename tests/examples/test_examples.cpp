@@ -80,7 +80,8 @@ const std::vector<ExampleRow>& example_rows() {
        {},
        "#SBATCH"},
       {"SolveFighterCoarseFewIterations",
-       {"solver/fighter_coarse_m06.toml", "coupled/pitch_doublet.toml"},
+       {"solver/fighter_coarse_m06.toml", "coupled/pitch_doublet.toml",
+        "campaigns/demo_fighter.toml"},
        // The mesh its header says to make first (coarse, clean), then 3 solver iterations: the
        // case reads, every marker has its boundary, the coefficients come out (convergence is
        // the fighter verification suite's business). Then the coupled pitch doublet on that
@@ -94,12 +95,22 @@ const std::vector<ExampleRow>& example_rows() {
         "{vft} solve examples/solver/fighter_coarse_m06.toml --coupled "
         "examples/coupled/pitch_doublet.toml --max-iterations 3 --quiet",
         "{vft} compare demo-output/fighter/solve_coarse_m06 --spec "
-        "examples/coupled/pitch_doublet.toml"},
+        "examples/coupled/pitch_doublet.toml",
+        // Then make demo's fighter campaign on that mesh at a coarse setting: the clean
+        // configuration only (the loadouts' meshes are a minute more), 3 iterations a static
+        // point, its forced oscillation left out (16 steps of 30 inner iterations on the fighter;
+        // CampaignDemoSmallRuns runs that kind through a campaign): 5 cases on 2 ranks, ingested.
+        "perl -0pi -e 's/\\[\\[configurations\\]\\]\\nname = \"(two_tanks|ferry)\"\\n[^\\[]*//g; "
+        "s/\\[\\[sweeps\\]\\]\\nkind = \"forced_oscillation\"\\n[^\\[]*//; "
+        "s/^max_iterations = 200$/max_iterations = 3/m' examples/campaigns/demo_fighter.toml",
+        "{vft} campaign run examples/campaigns/demo_fighter.toml -j 1",
+        "{vft} db query --db demo-output/fighter_campaign.db"},
        {{"demo-output/fighter/fighter_clean_coarse.su2", 100000},
         {"demo-output/fighter/solve_coarse_m06/result.json", 200},
         {"demo-output/fighter/solve_coarse_m06/coupled.h5", 4096},
-        {"demo-output/fighter/solve_coarse_m06/compare.csv", 200}},
-       "CL"},
+        {"demo-output/fighter/solve_coarse_m06/compare.csv", 200},
+        {"demo-output/fighter_campaign.db", 16384}},
+       "(5 rows)"},
       {"CoupledHoldControllerLibraryFlies",
        {"coupled/hold_controller.c"},
        // Built as its header says, named by a coupled-run file ([controller] library, relative
