@@ -29,8 +29,10 @@
 #include "campaigns/work_dir.hpp"
 #include "cli/commands.hpp"
 #include "core/atmosphere.hpp"
+#include "core/error.hpp"
 #include "core/version.hpp"
 #include "db/result_shard.hpp"
+#include "flightsim/pilot/pilot_model.hpp"
 #include "sweeps/static_sweep.hpp"
 
 namespace vft::cli {
@@ -50,8 +52,28 @@ struct Loaded {
   WorkDir work;
 };
 
+// A coupled sweep's maneuver is one of flightsim's built-ins (vft sim --list-maneuvers): checked
+// when the campaign is read (campaigns/ knows no flightsim), so that a misspelt one is the
+// file's error at plan time, not a failed case hours into a run.
+void check_coupled_maneuvers(const CampaignSpec& spec) {
+  const auto& builtins = flightsim::builtin_maneuvers();
+  for (const Sweep& sweep : spec.sweeps) {
+    if (sweep.kind != SweepKind::coupled) continue;
+    const bool known = std::any_of(builtins.begin(), builtins.end(),
+                                   [&](const auto& m) { return m.name == sweep.maneuver; });
+    if (known) continue;
+    std::vector<std::string> names;
+    for (const auto& m : builtins) names.push_back(m.name);
+    throw InputError({spec.source.string(), std::nullopt, std::nullopt,
+                      fmt::format("sweeps[{}].maneuver", sweep.index)},
+                     fmt::format("unknown maneuver '{}' (expected one of: {})", sweep.maneuver,
+                                 fmt::join(names, ", ")));
+  }
+}
+
 Loaded load(const std::string& file) {
   CampaignSpec spec = read_campaign_file(file);
+  check_coupled_maneuvers(spec);
   CampaignPlan plan = expand_campaign(spec);
   WorkDir work(spec.work_dir);
   return {std::move(spec), std::move(plan), std::move(work)};

@@ -32,6 +32,24 @@ TEST(CampaignCli, PlanPrintsCasesTasksAndDefaultCost) {
   EXPECT_FALSE(fs::exists(dir.path() / "eight.campaign"));  // plan runs and writes nothing
 }
 
+TEST(CampaignCli, UnknownCoupledManeuverIsThePlansErrorAtTheKey) {
+  // The coupled sweep's maneuver is checked against flightsim's built-ins when the campaign is
+  // read, not when its case runs (slurm_dynamic.toml named "pull_up" until this check).
+  ScratchDir dir("maneuver");
+  const auto file = write_naca0012_campaign(dir, "bad.toml", "bad maneuver", "bad.db",
+                                            "[[configurations]]\nname = \"clean\"\n\n"
+                                            "[[sweeps]]\nkind = \"coupled\"\nmach = 0.5\n"
+                                            "maneuver = \"pull_up\"\nduration_s = 1.0\n");
+  // run_capturing reads stdout; the error goes to stderr.
+  const CapturedRun run = run_capturing(
+      {"bash", "-c", std::string(VFT_EXECUTABLE) + " campaign plan '" + file.string() + "' 2>&1"});
+  EXPECT_EQ(run.status.code, 2) << run.output;
+  EXPECT_NE(run.output.find("bad.toml"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("sweeps[0].maneuver"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("unknown maneuver 'pull_up'"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("max_g_pullup"), std::string::npos) << run.output;  // the list
+}
+
 TEST(CampaignCli, DryRunPrintsTheArrayScriptAndSubmitsNothing) {
   ScratchDir dir("dry");
   const auto file = write_eight_case_campaign(dir, "executor = \"slurm\"\narray_throttle = 2\n");
