@@ -23,18 +23,13 @@ bool all_markers_walls(const solver::SolverCase& c, const solver::ControlSurface
 ControlsInFlow wholly_present(const std::vector<solver::ControlSurface>& aircraft,
                               const std::vector<solver::ControlSurface>& present) {
   const ControlsInFlow wanted = controls_moving(aircraft);
-  ControlsInFlow missing;
+  std::vector<solver::ControlSurface> absent;
   for (const auto& s : aircraft) {
     const bool here = std::any_of(present.begin(), present.end(),
                                   [&](const auto& p) { return p.name == s.name; });
-    if (here) continue;
-    const ControlsInFlow c = controls_moving(s.name);
-    missing.elevator |= c.elevator;
-    missing.aileron |= c.aileron;
-    missing.rudder |= c.rudder;
-    missing.leading_edge_flap |= c.leading_edge_flap;
-    missing.trailing_edge_flap |= c.trailing_edge_flap;
+    if (!here) absent.push_back(s);
   }
+  const ControlsInFlow missing = controls_moving(absent);
   ControlsInFlow f;
   f.elevator = wanted.elevator && !missing.elevator;
   f.aileron = wanted.aileron && !missing.aileron;
