@@ -71,15 +71,10 @@ CoupledCfdTrim coupled_cfd_trim(const flightsim::AircraftModel& fast,
     const auto& v = point.prepared().freestream.velocity;
     flight.freestream_dynamic_pressure_Pa =
         0.5 * point.prepared().freestream.rho * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    auto aero = std::make_shared<CoupledAero>(fast.parts().aero, at_cg, spec.control_increments,
-                                              ControlDeflections{});
-    aero->set_controls_in_flow(spec.in_flow);
-    aero->hold(cfd_coefficients_about_cg(solution.total, solver::RigidPose{}, flight, at_cg));
-    flightsim::AircraftParts parts = fast.parts();
-    parts.aero = aero;
-    const flightsim::AircraftModel flown(parts, fast.rigid_body(), fast.cg_m());
+    const CoupledAircraft flown = coupled_aircraft(fast, spec.control_increments, spec.in_flow);
+    flown.aero->hold(cfd_coefficients_about_cg(solution.total, solver::RigidPose{}, flight, at_cg));
     const AeroCoefficients c =
-        flown.outputs(last.state, flightsim::SurfaceCommands{}).coefficients_cg;
+        flown.model.outputs(last.state, flightsim::SurfaceCommands{}).coefficients_cg;
     if (out) {
       *out << fmt::format(
           "CFD trim: alpha {:.4f} deg, elevator {:+.4f} deg, throttle {:.4f}: CFD+increment "

@@ -51,6 +51,18 @@ ControlDeflections control_deflections_of(const flightsim::SurfacePositions& s) 
   return d;
 }
 
+CoupledAircraft coupled_aircraft(const flightsim::AircraftModel& fast, bool control_increments,
+                                 const ControlsInFlow& in_flow) {
+  ReferenceGeometry at_cg = fast.parts().aero->reference();
+  at_cg.moment_reference_m = fast.cg_m();
+  auto aero = std::make_shared<CoupledAero>(fast.parts().aero, at_cg, control_increments,
+                                            ControlDeflections{});
+  aero->set_controls_in_flow(in_flow);
+  flightsim::AircraftParts parts = fast.parts();
+  parts.aero = aero;
+  return {aero, flightsim::AircraftModel(parts, fast.rigid_body(), fast.cg_m())};
+}
+
 CoupledAero::CoupledAero(std::shared_ptr<const AeroModel> fast, ReferenceGeometry reference,
                          bool control_increments, ControlDeflections mesh_deflections)
     : fast_(std::move(fast)),

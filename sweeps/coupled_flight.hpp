@@ -73,6 +73,16 @@ class CoupledAero final : public AeroModel {
   AeroCoefficients held_;
 };
 
+// The fast aircraft flying on coupled aerodynamics: its aero replaced by a CoupledAero about its
+// cg (the fast model's control increments when `control_increments`, none for `in_flow`). The
+// model holds the aero; keep the struct alive while a controller flies `model`.
+struct CoupledAircraft {
+  std::shared_ptr<CoupledAero> aero;
+  flightsim::AircraftModel model;
+};
+CoupledAircraft coupled_aircraft(const flightsim::AircraftModel& fast, bool control_increments,
+                                 const ControlsInFlow& in_flow = {});
+
 struct CoupledFlightSpec {
   solver::MeshAxes mesh_axes = solver::MeshAxes::x_aft_z_up;
   Eigen::Vector3d cg_mesh_m = Eigen::Vector3d::Zero();                // the cg in the mesh

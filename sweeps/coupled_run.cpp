@@ -279,19 +279,12 @@ CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCas
   const auto checkpoint = p.solver_case.output.directory / "coupled_checkpoint.h5";
 
   // The coupled aerodynamics and the aircraft that flies them.
-  ReferenceGeometry at_cg = fast->parts().aero->reference();
-  at_cg.moment_reference_m = fast->cg_m();
-  auto aero = std::make_shared<CoupledAero>(fast->parts().aero, at_cg, spec.control_increments,
-                                            ControlDeflections{});
-  aero->set_controls_in_flow(controls.in_flow);
-  flightsim::AircraftParts parts = fast->parts();
-  parts.aero = aero;
-  const flightsim::AircraftModel flown(parts, fast->rigid_body(), fast->cg_m());
+  const CoupledAircraft flown = coupled_aircraft(*fast, spec.control_increments, controls.in_flow);
 
   const auto& v = p.freestream.velocity;
   fs.freestream_dynamic_pressure_Pa =
       0.5 * p.freestream.rho * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  CoupledFlightController controller(flown, aero, *flcs, make_pilot, trimmed.state, fs);
+  CoupledFlightController controller(flown.model, flown.aero, *flcs, make_pilot, trimmed.state, fs);
 
   CoupledLoopSpec ls;
   ls.time.time_step_s = spec.time_step_s;

@@ -198,12 +198,9 @@ TEST(CoupledControls, ControllerEmitsTheMappedSurfacesWithRates) {
   target.airspeed_m_s = 160.0;
   target.altitude_m = 3000.0;
   const auto trimmed = flightsim::trimmed_start(fast, *flcs, target);
-  ReferenceGeometry at_cg = fast.parts().aero->reference();
-  at_cg.moment_reference_m = fast.cg_m();
-  auto aero = std::make_shared<CoupledAero>(fast.parts().aero, at_cg, true, ControlDeflections{});
-  flightsim::AircraftParts parts = fast.parts();
-  parts.aero = aero;
-  const flightsim::AircraftModel flown(parts, fast.rigid_body(), fast.cg_m());
+  const CoupledAircraft coupled = coupled_aircraft(fast, true);
+  const flightsim::AircraftModel& flown = coupled.model;
+  const auto& aero = coupled.aero;
   CoupledFlightSpec spec;
   spec.freestream_dynamic_pressure_Pa = 1.0e4;
   spec.surfaces = fighter_surfaces();
