@@ -37,6 +37,19 @@ struct ParallelContext {
   void exchange_halo(std::span<double> values, int width) const {
     if (exchange) exchange(values, width);
   }
+  // Runs fn on every rank; true on every rank when fn threw an E on any (collective). For a
+  // failure that is one rank's own, such as a singular pivot of its block of the ILU(0): that
+  // rank throwing alone would leave the others waiting in their next collective for ever.
+  template <class E, class F>
+  [[nodiscard]] bool any_rank_throws(F&& fn) const {
+    bool threw = false;
+    try {
+      fn();
+    } catch (const E&) {
+      threw = true;
+    }
+    return max(threw ? 1.0 : 0.0) > 0;
+  }
 };
 
 }  // namespace vft::solver

@@ -219,6 +219,20 @@ void SteadySolver::diverged(const std::string& what) const {
       progress_.iteration, what, cutbacks_, progress_.cfl, where));
 }
 
+IterationRecord SteadySolver::cut_back(int iteration, const std::array<double, 5>& norms,
+                                       const std::string& what) {
+  if (cutbacks_ >= kMaxCutbacks) diverged(what);
+  ++cutbacks_;
+  operator_current_ = false;  // the retry needs the operator of its lower CFL
+  u_ = u_good_;
+  progress_.cfl = std::max(progress_.cfl * kCutbackFactor, 1e-3);
+  IterationRecord rec;
+  rec.iteration = iteration;
+  rec.cfl = progress_.cfl;
+  rec.residual_rms = norms;
+  return rec;  // the iteration is redone from the last good state at the lower CFL
+}
+
 IterationRecord SteadySolver::iterate() {
   const auto start = std::chrono::steady_clock::now();
   const int it = progress_.iteration;
@@ -251,18 +265,7 @@ IterationRecord SteadySolver::iterate() {
   }
   const bool runaway = !finite || (progress_.reference_residual > 0 &&
                                    norms[0] > kRunawayFactor * progress_.reference_residual);
-  if (runaway) {
-    if (cutbacks_ >= kMaxCutbacks) diverged(finite ? "runaway residual" : "non-finite residual");
-    ++cutbacks_;
-    operator_current_ = false;  // the retry needs the operator of its lower CFL
-    u_ = u_good_;
-    progress_.cfl = std::max(progress_.cfl * kCutbackFactor, 1e-3);
-    IterationRecord rec;
-    rec.iteration = it;
-    rec.cfl = progress_.cfl;
-    rec.residual_rms = norms;
-    return rec;  // the iteration is redone from the last good state at the lower CFL
-  }
+  if (runaway) return cut_back(it, norms, finite ? "runaway residual" : "non-finite residual");
   u_good_ = u_;
 
   // Switched evolution relaxation, with at most a doubling per iteration; the optional
@@ -292,7 +295,14 @@ IterationRecord SteadySolver::iterate() {
             i, time_term_->coefficient * mesh_.volumes[static_cast<std::size_t>(i)]);
       }
     }
-    ilu_.factor(jacobian_);
+    // The ILU(0) is each rank's own block (block Jacobi): a singular pivot is one rank's alone,
+    // and that rank throwing alone would leave the others waiting in the next collective for
+    // ever (it did: the two-tank fighter at M 0.8, rank 0 spinning for an hour). Agreed by all
+    // ranks, it is met like a runaway: the lower CFL's larger diagonal lambda / CFL makes the
+    // pivot blocks better conditioned.
+    if (parallel_.any_rank_throws<SingularPivotError>([this] { ilu_.factor(jacobian_); })) {
+      return cut_back(it, norms, "a singular pivot block of the ILU(0) preconditioner");
+    }
     operator_current_ = true;
   }
   std::vector<double>& rhs = r_;

@@ -115,6 +115,10 @@ class SteadySolver {
   std::array<double, 5> residual_norms() const;
   bool update_state(std::span<const double> du);
   [[noreturn]] void diverged(const std::string& what) const;
+  // The iteration abandoned (collective: every rank calls it together): the state back to the
+  // last good one, the CFL cut, the operator to be rebuilt; diverged() after kMaxCutbacks.
+  IterationRecord cut_back(int iteration, const std::array<double, 5>& norms,
+                           const std::string& what);
   // The owner of the node with the largest `measure` of the density residual describes it; every
   // rank returns the description.
   [[nodiscard]] std::string describe_largest(bool per_volume) const;
