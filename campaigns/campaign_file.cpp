@@ -241,6 +241,43 @@ Configuration read_configuration(const TomlTable& t, const AircraftDefinition& a
   return c;
 }
 
+// What a configuration's mesh must show: its stores by station (a tank's fuel is mass, not shape)
+// and its deflections, as one text for messages and comparison ("clean" when none).
+std::string geometry_text(const Configuration& c) {
+  std::vector<std::string> parts;
+  for (const auto& s : c.loadout.stores) parts.push_back(s.station + "=" + s.store);
+  std::sort(parts.begin(), parts.end());
+  for (const auto& [surface, deg] : c.deflections_deg) {
+    parts.push_back(fmt::format("{} {:g} deg", surface, deg));
+  }
+  return parts.empty() ? "clean" : fmt::format("{}", fmt::join(parts, ", "));
+}
+
+// Two configurations of different shape on one mesh would file the same flow under two names (a
+// loadout's or a deflection's increment of exactly zero in the database): each shape needs a mesh
+// of its own, made by `vft mesh --config/--stores/--deflection`. The later configuration's table
+// is named; configurations that differ only in fuel or name may share.
+void check_one_shape_per_mesh(const std::vector<Configuration>& configs,
+                              const std::vector<TomlTable>& tables, const MeshOptions& mesh) {
+  for (std::size_t j = 1; j < configs.size(); ++j) {
+    const fs::path mesh_j = configs[j].mesh_file ? *configs[j].mesh_file : *mesh.file;
+    for (std::size_t i = 0; i < j; ++i) {
+      const fs::path mesh_i = configs[i].mesh_file ? *configs[i].mesh_file : *mesh.file;
+      if (mesh_i.lexically_normal() != mesh_j.lexically_normal()) continue;
+      const std::string a = geometry_text(configs[i]);
+      const std::string b = geometry_text(configs[j]);
+      if (a == b) continue;
+      const std::string where = configs[j].mesh_file ? "mesh_file" : "name";
+      throw tables[j].error(
+          where,
+          fmt::format("configuration \"{}\" ({}) and configuration \"{}\" ({}) differ in "
+                      "shape but both are meshed by {}: expected a 'mesh_file' of this "
+                      "configuration's own geometry (vft mesh --config/--stores/--deflection)",
+                      configs[j].name, b, configs[i].name, a, mesh_j.string()));
+    }
+  }
+}
+
 std::vector<std::string> read_sweep_configurations(const TomlTable& t,
                                                    const std::vector<Configuration>& all) {
   std::vector<std::string> names;
@@ -296,12 +333,14 @@ Sweep read_sweep(const TomlTable& t, std::size_t index, const std::vector<Config
     s.cycles = static_cast<int>(t.integer_or("cycles", 3, NumberBounds::closed(2, 100)));
     s.steps_per_cycle =
         static_cast<int>(t.integer_or("steps_per_cycle", 64, NumberBounds::closed(8, 4096)));
+    s.max_inner_iterations = static_cast<int>(t.integer_or(
+        "max_inner_iterations", kDefaultInnerIterations, NumberBounds::closed(1, 500)));
   } else if (kind == "prescribed_maneuver") {
     s.kind = SweepKind::prescribed_maneuver;
     s.time_history = existing_file(t, "time_history", base_dir, "time-history file");
     s.time_step_s = t.number_or("time_step_s", 0.005, NumberBounds::closed(1e-5, 0.1));
-    s.max_inner_iterations =
-        static_cast<int>(t.integer_or("max_inner_iterations", 30, NumberBounds::closed(1, 500)));
+    s.max_inner_iterations = static_cast<int>(t.integer_or(
+        "max_inner_iterations", kDefaultInnerIterations, NumberBounds::closed(1, 500)));
     // The attitude comes from the time history: one case per configuration, Mach and altitude.
     s.alpha_deg = {0.0};
     s.beta_deg = {0.0};
@@ -369,6 +408,17 @@ SolverOptions read_solver(const TomlTable& root) {
       t->integer_or("freeze_limiter_after", o.freeze_limiter_after, NumberBounds::closed(-1, 1e7)));
   o.linear_operator =
       t->choice_or("linear_operator", {"first_order", "newton_krylov"}, o.linear_operator);
+  // Bounds as the solver's case file checks them (solver/case/case_file.cpp).
+  o.venkatakrishnan_k =
+      t->number_or("venkatakrishnan_k", o.venkatakrishnan_k, NumberBounds::positive());
+  o.cfl_ramp_factor =
+      t->number_or("cfl_ramp_factor", o.cfl_ramp_factor, NumberBounds::closed(1, 2));
+  o.first_order_iterations = static_cast<int>(t->integer_or(
+      "first_order_iterations", o.first_order_iterations, NumberBounds::closed(0, 1e9)));
+  o.jacobian_update_every = static_cast<int>(t->integer_or(
+      "jacobian_update_every", o.jacobian_update_every, NumberBounds::closed(1, 1000)));
+  o.preconditioner_precision =
+      t->choice_or("preconditioner_precision", {"double", "single"}, o.preconditioner_precision);
   return o;
 }
 
@@ -432,6 +482,7 @@ CampaignSpec read_document(const TomlDocument& doc, const fs::path& source,
       throw t.error("expected 'mesh_file' here or 'file' in [mesh]: every case needs a mesh");
     }
   }
+  check_one_shape_per_mesh(spec.configurations, config_tables, spec.mesh);
 
   const auto sweep_tables = root.table_array("sweeps");
   if (sweep_tables.empty())

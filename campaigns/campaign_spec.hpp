@@ -24,6 +24,10 @@ struct Configuration {
   std::optional<std::filesystem::path> mesh_file;  // absolute; overrides [mesh] file
 };
 
+// The solver's own limit of dual-time inner iterations per physical step ([unsteady]
+// max_inner_iterations): a sweep that leaves it alone runs at it.
+inline constexpr int kDefaultInnerIterations = 30;
+
 enum class SweepKind { static_sweep, forced_oscillation, prescribed_maneuver, coupled };
 const char* sweep_kind_name(SweepKind kind);  // "static", "forced_oscillation", ...
 
@@ -54,7 +58,9 @@ struct Sweep {
   // by sweeps/maneuver_replay.hpp with physical steps of time_step_s
   std::optional<std::filesystem::path> time_history;
   double time_step_s = 0;
-  int max_inner_iterations = 0;
+
+  // forced_oscillation and prescribed_maneuver: the dual-time inner iterations of a step at most
+  int max_inner_iterations = kDefaultInnerIterations;
 
   // coupled: maneuver (name or file), FLCS and engine options handed to the task as given
   std::string maneuver;
@@ -80,6 +86,15 @@ struct SolverOptions {
   // identity only when not the default, so the ids of campaigns that do not set them stay.
   int freeze_limiter_after = -1;
   std::string linear_operator = "first_order";
+  // The solver's numerics keys of the same names (docs/solver.md), at the solver's defaults; what
+  // takes the fighter 5 orders down in 100 iterations instead of stalling near 1e-2 (the CFL ramp
+  // through the impulsive start, a Jacobian kept 3 iterations, single-precision ILU factors).
+  // Likewise in the case identity only when not the default.
+  double venkatakrishnan_k = 5.0;
+  double cfl_ramp_factor = 1.0;
+  int first_order_iterations = 20;
+  int jacobian_update_every = 1;
+  std::string preconditioner_precision = "double";
 };
 
 enum class MeshLevel { coarse, medium, fine };

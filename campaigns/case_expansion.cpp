@@ -102,6 +102,19 @@ nlohmann::json solver_options_json(const CampaignSpec& spec) {
     options["freeze_limiter_after"] = o.freeze_limiter_after;
   }
   if (o.linear_operator != defaults.linear_operator) options["linear_operator"] = o.linear_operator;
+  if (o.venkatakrishnan_k != defaults.venkatakrishnan_k) {
+    options["venkatakrishnan_k"] = o.venkatakrishnan_k;
+  }
+  if (o.cfl_ramp_factor != defaults.cfl_ramp_factor) options["cfl_ramp_factor"] = o.cfl_ramp_factor;
+  if (o.first_order_iterations != defaults.first_order_iterations) {
+    options["first_order_iterations"] = o.first_order_iterations;
+  }
+  if (o.jacobian_update_every != defaults.jacobian_update_every) {
+    options["jacobian_update_every"] = o.jacobian_update_every;
+  }
+  if (o.preconditioner_precision != defaults.preconditioner_precision) {
+    options["preconditioner_precision"] = o.preconditioner_precision;
+  }
   return options;
 }
 
@@ -109,12 +122,18 @@ nlohmann::json motion_json(const Case& c, const Sweep& sweep) {
   switch (c.kind) {
     case SweepKind::static_sweep:
       return nullptr;
-    case SweepKind::forced_oscillation:
-      return {{"axis", oscillation_axis_name(sweep.axis)},
-              {"amplitude_deg", sweep.amplitude_deg},
-              {"reduced_frequency", c.reduced_frequency},
-              {"cycles", sweep.cycles},
-              {"steps_per_cycle", sweep.steps_per_cycle}};
+    case SweepKind::forced_oscillation: {
+      nlohmann::json m = {{"axis", oscillation_axis_name(sweep.axis)},
+                          {"amplitude_deg", sweep.amplitude_deg},
+                          {"reduced_frequency", c.reduced_frequency},
+                          {"cycles", sweep.cycles},
+                          {"steps_per_cycle", sweep.steps_per_cycle}};
+      // Only when set: the ids of the oscillations run before the key existed stay.
+      if (sweep.max_inner_iterations != kDefaultInnerIterations) {
+        m["max_inner_iterations"] = sweep.max_inner_iterations;
+      }
+      return m;
+    }
     case SweepKind::prescribed_maneuver:
       return {{"time_history_sha256", hash_file(*sweep.time_history)},
               {"time_step_s", sweep.time_step_s},

@@ -163,7 +163,12 @@ void write_solver_case_file(const CampaignSpec& spec, const Case& c, const fs::p
                                {"cfl_start", spec.solver.cfl_start},
                                {"cfl_max", spec.solver.cfl_max},
                                {"freeze_limiter_after", spec.solver.freeze_limiter_after},
-                               {"linear_operator", spec.solver.linear_operator}}},
+                               {"linear_operator", spec.solver.linear_operator},
+                               {"venkatakrishnan_k", spec.solver.venkatakrishnan_k},
+                               {"cfl_ramp_factor", spec.solver.cfl_ramp_factor},
+                               {"first_order_iterations", spec.solver.first_order_iterations},
+                               {"jacobian_update_every", spec.solver.jacobian_update_every},
+                               {"preconditioner_precision", spec.solver.preconditioner_precision}}},
       {"convergence", toml::table{{"max_iterations", spec.solver.max_iterations},
                                   {"residual_drop_orders", spec.solver.residual_drop_orders}}},
       {"output", output}};
@@ -173,7 +178,9 @@ void write_solver_case_file(const CampaignSpec& spec, const Case& c, const fs::p
     // `cycles` cycles (at least 2, to judge periodicity).
     const auto& m = c.shard_case.motion;
     const int cycles = m.at("cycles").get<int>();
-    doc.insert("unsteady", toml::table{{"steps_per_period", m.at("steps_per_cycle").get<int>()}});
+    doc.insert("unsteady", toml::table{{"steps_per_period", m.at("steps_per_cycle").get<int>()},
+                                       {"max_inner_iterations",
+                                        m.value("max_inner_iterations", kDefaultInnerIterations)}});
     doc.insert("motion", toml::table{{"kind", m.at("axis").get<std::string>()},
                                      {"amplitude_deg", m.at("amplitude_deg").get<double>()},
                                      {"reduced_frequency", m.at("reduced_frequency").get<double>()},

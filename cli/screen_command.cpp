@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "campaigns/campaign_file.hpp"
 #include "campaigns/shell_quote.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
@@ -29,6 +30,19 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace scr = flightsim::screening;
+
+// Whether the rerun campaign of a `[rerun] mesh_file` reads as a campaign (its mesh exists, so it
+// can be read here); if not, *note says why. Per-loadout meshes are checked by `vft campaign
+// plan` once rerun_meshes.sh has made them.
+bool rerun_campaign_reads(const std::string& text, const fs::path& out, std::string* note) {
+  try {
+    (void)vft::campaigns::read_campaign_string(text, "rerun_campaign.toml", out);
+    return true;
+  } catch (const InputError& e) {
+    *note = std::string("no rerun campaign: ") + e.what();
+    return false;
+  }
+}
 
 struct ScreenOptions {
   std::string file;
@@ -185,13 +199,20 @@ void run_screen(const ScreenOptions& o) {
   for (const auto& r : results.conditions) flagged += r.flagged ? 1 : 0;
   const auto cases = scr::rerun_cases(spec, results);
   std::string campaign_note;
+  std::error_code stale;  // an earlier run's campaign in this folder is not this run's
+  fs::remove(out / "rerun_campaign.toml", stale);
+  fs::remove(out / "rerun_meshes.sh", stale);
   if (cases.empty()) {
     campaign_note = "no rerun campaign: nothing flagged that can be rerun";
   } else if (spec.rerun.mesh_file.empty() && spec.rerun.mesh_level.empty()) {
     campaign_note = "no rerun campaign: the file has no [rerun] mesh_file or mesh_level";
+  } else if (const std::string text =
+                 scr::rerun_campaign_text(spec, results, out / "rerun.campaign");
+             !spec.rerun.mesh_file.empty() && !rerun_campaign_reads(text, out, &campaign_note)) {
+    // One mesh for every configuration, and the flagged loadouts differ in shape: the campaign
+    // reader's error (both shapes, the mesh) instead of a campaign no plan could read.
   } else {
-    scr::write_text_file(out / "rerun_campaign.toml",
-                         scr::rerun_campaign_text(spec, results, out / "rerun.campaign"));
+    scr::write_text_file(out / "rerun_campaign.toml", text);
     campaign_note = fmt::format("rerun campaign: {} (check it with `vft campaign plan`)",
                                 (out / "rerun_campaign.toml").string());
     const auto meshes = scr::rerun_meshes(spec, results, out / "rerun.campaign");

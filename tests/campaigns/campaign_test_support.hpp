@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 
 namespace vft::campaigns::testing {
@@ -68,5 +70,45 @@ kind = "static"
 mach = [0.6, 0.8]
 alpha_deg = { start = -4.0, stop = 8.0, step = 2.0 }
 )";
+
+// examples/campaigns as the unit tests read it: a scratch copy of examples/ (data/ linked beside
+// it) in which every fighter mesh a campaign names under ../../demo-output is a header stand-in
+// (the coarse clean mesh's NPOIN). Those meshes are `vft mesh`'s output, minutes at medium, and
+// reading and planning a campaign need only that each exists and its node count. Made once per
+// process, removed at its exit.
+inline std::filesystem::path example_campaigns() {
+  namespace fs = std::filesystem;
+  struct Copy {
+    fs::path root;
+    Copy() {
+      root = fs::path(VFT_BINARY_DIR) / "test-scratch" / "campaigns" /
+             ("example-campaigns." + std::to_string(::getpid()));
+      fs::remove_all(root);
+      fs::create_directories(root);
+      fs::copy(source_dir() / "examples", root / "examples", fs::copy_options::recursive);
+      fs::create_directory_symlink(source_dir() / "data", root / "data");
+      const fs::path campaigns = root / "examples/campaigns";
+      const std::regex mesh(R"re("(\.\./\.\./demo-output/[^"]+\.su2)")re");
+      for (const auto& e : fs::directory_iterator(campaigns)) {
+        if (e.path().extension() != ".toml") continue;
+        std::ifstream in(e.path());
+        std::stringstream text;
+        text << in.rdbuf();
+        const std::string t = text.str();
+        for (std::sregex_iterator m(t.begin(), t.end(), mesh), end; m != end; ++m) {
+          const fs::path stand_in = (campaigns / (*m)[1].str()).lexically_normal();
+          fs::create_directories(stand_in.parent_path());
+          std::ofstream(stand_in) << "NDIME= 3\nNPOIN= 23503\n";
+        }
+      }
+    }
+    ~Copy() {
+      std::error_code ec;
+      fs::remove_all(root, ec);
+    }
+  };
+  static const Copy copy;
+  return copy.root / "examples/campaigns";
+}
 
 }  // namespace vft::campaigns::testing

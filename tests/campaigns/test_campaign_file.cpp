@@ -36,7 +36,7 @@ InputError read_error(const ScratchDir& dir, const std::string& text) {
 }
 
 TEST(CampaignFile, ExamplesReadWithTheirDocumentedShape) {
-  const auto examples = testing::source_dir() / "examples/campaigns";
+  const auto examples = testing::example_campaigns();
   const CampaignSpec s = read_campaign_file(examples / "static_sweep.toml");
   EXPECT_EQ(s.name, "generic_fighter_static");
   ASSERT_EQ(s.configurations.size(), 2u);
@@ -51,7 +51,9 @@ TEST(CampaignFile, ExamplesReadWithTheirDocumentedShape) {
   EXPECT_EQ(d.resources.array_throttle, 8);
   ASSERT_EQ(d.sweeps.size(), 4u);
   EXPECT_EQ(d.sweeps[0].alpha_deg, (std::vector<double>{0, 5, 10}));  // count = 3 over 0..10
-  EXPECT_EQ(d.configurations[1].deflections_deg.at("elevator"), -2.0);
+  EXPECT_EQ(d.configurations[1].deflections_deg.at("htail"), -2.0);
+  ASSERT_TRUE(d.configurations[1].mesh_file.has_value());  // its own shape, its own mesh
+  EXPECT_EQ(d.configurations[1].mesh_file->filename(), "fighter_ferry_htail-2_medium.su2");
 
   const CampaignSpec m = read_campaign_file(examples / "demo_small.toml");
   // Three static alpha points and one forced pitch oscillation.
@@ -117,9 +119,23 @@ TEST(CampaignFile, SolverConvergenceKeysAreCheckedAtTheirKey) {
       read_in(dir, base + "freeze_limiter_after = 60\nlinear_operator = \"newton_krylov\"\n");
   EXPECT_EQ(spec.solver.freeze_limiter_after, 60);
   EXPECT_EQ(spec.solver.linear_operator, "newton_krylov");
+  const auto fast = read_in(dir, base +
+                                     "cfl_ramp_factor = 1.2\njacobian_update_every = 3\n"
+                                     "preconditioner_precision = \"single\"\n"
+                                     "first_order_iterations = 10\nvenkatakrishnan_k = 3.0\n");
+  EXPECT_EQ(fast.solver.cfl_ramp_factor, 1.2);
+  EXPECT_EQ(fast.solver.jacobian_update_every, 3);
+  EXPECT_EQ(fast.solver.preconditioner_precision, "single");
+  EXPECT_EQ(fast.solver.first_order_iterations, 10);
+  EXPECT_EQ(fast.solver.venkatakrishnan_k, 3.0);
   for (const auto& [line, key] : std::vector<std::pair<std::string, std::string>>{
            {"linear_operator = \"gmres\"", "solver.linear_operator"},
-           {"freeze_limiter_after = -2", "solver.freeze_limiter_after"}}) {
+           {"freeze_limiter_after = -2", "solver.freeze_limiter_after"},
+           {"cfl_ramp_factor = 2.5", "solver.cfl_ramp_factor"},
+           {"jacobian_update_every = 0", "solver.jacobian_update_every"},
+           {"preconditioner_precision = \"half\"", "solver.preconditioner_precision"},
+           {"first_order_iterations = -1", "solver.first_order_iterations"},
+           {"venkatakrishnan_k = 0", "solver.venkatakrishnan_k"}}) {
     const auto e = read_error(dir, base + line + "\n");
     EXPECT_EQ(e.where().key, key) << line << ": " << e.what();
     EXPECT_TRUE(e.where().line.has_value()) << line << ": " << e.what();
@@ -157,6 +173,39 @@ TEST(CampaignFile, DuplicateConfigurationIsAnError) {
   const auto e = read_error(dir, campaign_text(std::string(kOneStaticSweep) +
                                                "\n[[configurations]]\nname = \"clean\"\n"));
   EXPECT_EQ(e.where().key, "configurations[1].name");
+}
+
+TEST(CampaignFile, ShapesThatDifferNeedMeshesOfTheirOwn) {
+  // Two wing tanks, or a stabilator setting, on the clean aircraft's mesh would be filed as a
+  // loadout's (or a deflection's) flow that is the clean one: an increment of exactly zero.
+  ScratchDir dir("shapes");
+  const std::string tanks = "\n[[configurations]]\nname = \"tanks\"\nloadout = \"two_tanks\"\n";
+  auto e = read_error(dir, campaign_text(std::string(kOneStaticSweep) + tanks));
+  EXPECT_EQ(e.where().key, "configurations[1].name");
+  EXPECT_NE(e.problem().find("\"tanks\" (4=tank_370gal, 6=tank_370gal) and configuration "
+                             "\"clean\" (clean) differ in shape"),
+            std::string::npos)
+      << e.problem();
+  EXPECT_NE(e.problem().find("mesh.su2: expected a 'mesh_file'"), std::string::npos) << e.problem();
+
+  const std::string htail =
+      "\n[[configurations]]\nname = \"htail\"\ndeflections_deg = { htail = -2.0 }\n"
+      "mesh_file = \"mesh.su2\"\n";
+  e = read_error(dir, campaign_text(std::string(kOneStaticSweep) + htail));
+  EXPECT_EQ(e.where().key, "configurations[1].mesh_file");
+  EXPECT_NE(e.problem().find("(htail -2 deg)"), std::string::npos) << e.problem();
+
+  // Each its own mesh: read. The same stores with other fuel (mass, not shape) may share one.
+  dir.write("tanks.su2", testing::kTestMesh);
+  const CampaignSpec own = read_in(
+      dir, campaign_text(std::string(kOneStaticSweep) + tanks + "mesh_file = \"tanks.su2\"\n"));
+  EXPECT_EQ(own.configurations.size(), 2u);
+  const std::string half_fuel =
+      "\n[[configurations]]\nname = \"tanks, half fuel\"\nstores = [\"4=tank_370gal@0.5\", "
+      "\"6=tank_370gal@0.5\"]\nmesh_file = \"tanks.su2\"\n";
+  const CampaignSpec fuel = read_in(dir, campaign_text(std::string(kOneStaticSweep) + tanks +
+                                                       "mesh_file = \"tanks.su2\"\n" + half_fuel));
+  EXPECT_EQ(fuel.configurations.size(), 3u);
 }
 
 }  // namespace

@@ -102,7 +102,7 @@ std::string mutate(const std::string& text, std::mt19937& rng) {
 }
 
 TEST(CampaignFuzz, TwoHundredMutantsGiveAPlanOrOneInputError) {
-  const auto dir = testing::source_dir() / "examples/campaigns";
+  const auto dir = testing::example_campaigns();
   const std::vector<std::string> examples{"static_sweep.toml", "slurm_dynamic.toml",
                                           "demo_small.toml"};
   std::mt19937 rng(20261213);

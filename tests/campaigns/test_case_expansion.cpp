@@ -74,6 +74,18 @@ TEST(CaseExpansion, IdFollowsWhatDeterminesTheResultOnly) {
   EXPECT_EQ(ids(plan_of(dir, campaign_text(solver_table + "freeze_limiter_after = -1\n"
                                                           "linear_operator = \"first_order\"\n"))),
             base);
+  // Likewise the CFL ramp, the first-order start, the limiter's K, the Jacobian's lag and the
+  // precision of the factors: each changes the ids, and at its default leaves them alone.
+  for (const std::string line :
+       {"cfl_ramp_factor = 1.2", "first_order_iterations = 10", "venkatakrishnan_k = 3.0",
+        "jacobian_update_every = 3", "preconditioner_precision = \"single\""}) {
+    all_differ(ids(plan_of(dir, campaign_text(solver_table + line + "\n"))));
+  }
+  EXPECT_EQ(ids(plan_of(dir, campaign_text(solver_table +
+                                           "cfl_ramp_factor = 1.0\nfirst_order_iterations = 20\n"
+                                           "venkatakrishnan_k = 5.0\njacobian_update_every = 1\n"
+                                           "preconditioner_precision = \"double\"\n"))),
+            base);
   // One alpha point changed: exactly one id changes.
   std::string text = campaign_text(kOneStaticSweep);
   text.replace(text.find(kAlphaRange), kAlphaRange.size(), "alpha_deg = [-4, -2, 0, 2, 4, 6, 9]");
@@ -146,8 +158,8 @@ alpha_deg = 2.0
 }
 
 TEST(CaseExpansion, UnsteadyKindsStateTheirMotion) {
-  const CampaignPlan p = expand_campaign(
-      read_campaign_file(testing::source_dir() / "examples/campaigns/slurm_dynamic.toml"));
+  const CampaignPlan p =
+      expand_campaign(read_campaign_file(testing::example_campaigns() / "slurm_dynamic.toml"));
   // Pitch: 2 configurations x 2 Mach x 3 mean alpha x 2 frequencies; yaw 1; maneuver 1; coupled 1.
   std::map<std::size_t, std::size_t> per_sweep;
   for (const auto& c : p.cases) ++per_sweep[c.sweep];

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "campaigns/work_dir.hpp"
 #include "cli_campaign_support.hpp"
@@ -42,6 +44,7 @@ amplitude_deg = 1.0
 reduced_frequency = 0.1
 cycles = 2
 steps_per_cycle = 8
+max_inner_iterations = 5
 
 [solver]
 max_iterations = 20
@@ -57,6 +60,13 @@ residual_drop_orders = 3.0
   ASSERT_EQ(shard.run.status, db::RunStatus::ok) << shard.run.failure_reason;
   EXPECT_EQ(shard.case_info.kind, db::CaseKind::forced_oscillation);
   EXPECT_EQ(shard.case_info.key, c.id);  // the campaign's identity, not the solver's
+  // The sweep's inner-iteration limit: in the identity (not the default 30) and in the case file
+  // the solver ran.
+  EXPECT_EQ(c.shard_case.motion.at("max_inner_iterations"), 5);
+  std::ifstream case_file(WorkDir(l.spec.work_dir).case_dir(c.id) / "case.toml");
+  const std::string case_text((std::istreambuf_iterator<char>(case_file)),
+                              std::istreambuf_iterator<char>());
+  EXPECT_NE(case_text.find("max_inner_iterations = 5"), std::string::npos) << case_text;
   std::map<std::string, db::DynamicDerivative> by_name;
   for (const auto& d : shard.derivatives) by_name[d.name] = d;
   for (const char* name : {"CL_alpha", "Cm_alpha", "CL_q+CL_alphadot", "Cm_q+Cm_alphadot"}) {

@@ -5,13 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <regex>
-#include <thread>
 
 #include "campaigns/slurm_script.hpp"
 #include "campaigns/work_dir.hpp"
 #include "cli_campaign_support.hpp"
 #include "db/result_shard.hpp"
+#include "slurm_test_support.hpp"
 
 namespace vft::campaigns {
 namespace {
@@ -19,35 +18,8 @@ namespace {
 using namespace testing;
 namespace fs = std::filesystem;
 
-bool slurm_running() {
-  const CapturedRun run = run_capturing({"sinfo", "-h", "-o", "%T"});
-  return run.status.ok() && !run.output.empty();
-}
-
-// Waits until SLURM no longer lists the job (array tasks included); false on timeout.
-bool wait_for_job(const std::string& id, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    const CapturedRun q = run_capturing({"squeue", "-h", "-j", id, "-o", "%i"});
-    if (q.status.ok() && q.output.find_first_not_of(" \n") == std::string::npos) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  }
-  return false;
-}
-
-std::vector<std::string> job_ids(const std::string& submit_output) {
-  const std::regex re(R"(array job (\d+) .* ingest job (\d+))");
-  std::smatch m;
-  if (!std::regex_search(submit_output, m, re)) return {};
-  return {m[1], m[2]};
-}
-
 TEST(SlurmCampaign, ArrayRunsEveryTaskFailedOnesAreResubmitted) {
-  if (!slurm_running()) {
-    GTEST_SKIP() << "no SLURM answers (SLURM_CONF="
-                 << (getenv("SLURM_CONF") ? getenv("SLURM_CONF") : "")
-                 << "): start it with scripts/slurm-local (make test does)";
-  }
+  if (!slurm_running()) GTEST_SKIP() << slurm_skip_reason();
   ScratchDir dir("slurm");
   const auto file = write_eight_case_campaign(
       dir, "executor = \"slurm\"\ntime_limit_min = 5\narray_throttle = 2\n");

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/fighter_mesh_cache.hpp"
 #include "tests/support/run_command.hpp"
 
 namespace vft::examples_testing {
@@ -35,6 +36,13 @@ struct ExampleRow {
   std::vector<ExampleOutput> outputs;
   std::string expect_text;  // printed by the commands (empty: not checked)
 };
+
+// The example fighter's coarse mesh `stem` (made once per build tree by `vft mesh ARGS`), linked
+// as demo-output/fighter/<stem>.su2 where the examples look for it.
+std::string fighter_mesh(const std::string& stem, const std::string& args) {
+  return testing::fighter_mesh_command(VFT_EXECUTABLE, VFT_SOURCE_DIR, VFT_BINARY_DIR, stem, args,
+                                       "demo-output/fighter/" + stem + ".su2");
+}
 
 const std::vector<ExampleRow>& example_rows() {
   static const std::vector<ExampleRow> rows = {
@@ -62,11 +70,14 @@ const std::vector<ExampleRow>& example_rows() {
        "1 case(s) in 1 task(s)"},
       {"CampaignStaticSweepRunsCoarse",
        {"campaigns/static_sweep.toml"},
-       // Planned as written (2 configurations x 2 Mach x 7 alpha: 28 cases), then run cut to
-       // alpha -4, 2, 8 deg and 10 iterations a point (12 cases, warm-started chains, ingested):
-       // the file's 400 iterations a point are minutes of CFD.
-       {"{vft} campaign plan examples/campaigns/static_sweep.toml | grep '28 case(s)'",
-        "sed -i 's/step = 2.0 }/step = 6.0 }/; s/^max_iterations = 400$/max_iterations = 10/' "
+       // On the coarse meshes its header says to make (clean and two tanks, from the shared
+       // cache): planned as written (2 configurations x 2 Mach x 7 alpha: 28 cases), then run cut
+       // to alpha -4, 2, 8 deg and 10 iterations a point (12 cases, warm-started chains,
+       // ingested): the file's 300 iterations a point are minutes of CFD.
+       {fighter_mesh("fighter_clean_coarse", "--config clean"),
+        fighter_mesh("fighter_two_tanks_coarse", "--config two_tanks"),
+        "{vft} campaign plan examples/campaigns/static_sweep.toml | grep '28 case(s)'",
+        "sed -i 's/step = 2.0 }/step = 6.0 }/; s/^max_iterations = 300$/max_iterations = 10/' "
         "examples/campaigns/static_sweep.toml",
         "{vft} campaign run examples/campaigns/static_sweep.toml -j 2",
         "{vft} db query --db build/campaigns/static_sweep.db"},
@@ -74,21 +85,25 @@ const std::vector<ExampleRow>& example_rows() {
        "(12 rows)"},
       {"CampaignSlurmDynamicSubmitsDryRun",
        {"campaigns/slurm_dynamic.toml", "campaigns/maneuvers/pullup.csv"},
-       // The sbatch scripts printed, nothing submitted: the SLURM suite runs real submissions.
-       {"{vft} campaign plan examples/campaigns/slurm_dynamic.toml",
+       // As written, on header stand-ins of its two medium meshes (planning reads a mesh's node
+       // count only): the sbatch scripts printed, nothing submitted. The SLURM suite runs it for
+       // real at a coarse setting (tests/campaigns/test_slurm_examples.cpp).
+       {"mkdir -p demo-output/fighter && for c in clean ferry_htail-2; do printf 'NDIME= 3\\n"
+        "NPOIN= 158057\\n' > demo-output/fighter/fighter_${c}_medium.su2; done",
+        "{vft} campaign plan examples/campaigns/slurm_dynamic.toml | grep '27 case(s)'",
         "{vft} campaign submit examples/campaigns/slurm_dynamic.toml --dry-run"},
        {},
        "#SBATCH"},
       {"SolveFighterCoarseFewIterations",
        {"solver/fighter_coarse_m06.toml", "coupled/pitch_doublet.toml",
         "campaigns/demo_fighter.toml"},
-       // The mesh its header says to make first (coarse, clean), then 3 solver iterations: the
+       // The mesh its header says to make first (coarse, clean; from the shared cache, as the
+       // header's `vft mesh` command makes it), then 3 solver iterations: the
        // case reads, every marker has its boundary, the coefficients come out (convergence is
        // the fighter verification suite's business). Then the coupled pitch doublet on that
        // mesh, cut to 2 steps of 3 inner iterations (its 3 s are minutes of CFD), and vft
        // compare of it against the fast simulation: the whole coupled path, 6 s.
-       {"{vft} mesh examples/aircraft/generic_fighter.toml --config clean --level coarse -o "
-        "demo-output/fighter/fighter_clean_coarse.msh",
+       {fighter_mesh("fighter_clean_coarse", "--config clean"),
         "{vft} solve examples/solver/fighter_coarse_m06.toml --max-iterations 3",
         "sed -i 's/^duration_s = 3.0/duration_s = 0.02/; s/^max_inner_iterations = 30/"
         "max_inner_iterations = 3/' examples/coupled/pitch_doublet.toml",

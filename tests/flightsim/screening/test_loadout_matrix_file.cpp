@@ -22,7 +22,8 @@ TEST(LoadoutMatrixFile, ExampleReads) {
   EXPECT_EQ(s.conditions.size(), 3u);
   EXPECT_EQ(s.maneuvers.size(), 6u);
   EXPECT_EQ(s.increments.size(), 6u);
-  EXPECT_FALSE(s.rerun.mesh_file.empty());
+  EXPECT_TRUE(s.rerun.mesh_file.empty());  // each loadout meshed with its own stores
+  EXPECT_EQ(s.rerun.mesh_level, "coarse");
   EXPECT_EQ(s.flags.top_n, 3);
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <regex>
 #include <sstream>
 
 #include "campaigns/subprocess.hpp"
@@ -84,9 +85,51 @@ TEST_F(ScreenCli, ExampleScreensAndItsRerunCampaignPlans) {
   // No [rerun] database in the example: the campaign's database goes with the outputs.
   EXPECT_NE(text.find("database = \"" + (out / "f16_stores.db").string() + "\""), std::string::npos)
       << text;
+  // Planned on header stand-ins of the meshes rerun_meshes.sh would make (half a minute each:
+  // make demo's stage 9 makes one and runs its case); planning reads a mesh's node count only.
+  const std::string script = read(out / "rerun_meshes.sh");
+  const std::regex su2("'([^']*[.]su2)'");
+  int stand_ins = 0;
+  for (std::sregex_iterator m(script.begin(), script.end(), su2), end; m != end; ++m) {
+    const fs::path mesh = (*m)[1].str();
+    fs::create_directories(mesh.parent_path());
+    std::ofstream(mesh) << "NDIME= 3\nNPOIN= 23503\n";
+    ++stand_ins;
+  }
+  EXPECT_GE(stand_ins, 1) << script;
   const auto plan = vft({"campaign", "plan", campaign.string()});
   ASSERT_TRUE(plan.status.ok()) << plan.output << "\n--- campaign ---\n" << text;
   EXPECT_NE(plan.output.find("coupled"), std::string::npos) << plan.output;
+}
+
+TEST_F(ScreenCli, OneRerunMeshForLoadoutsOfDifferentShapesIsNoCampaign) {
+  // `[rerun] mesh_file`: one mesh for every configuration. The flagged loadouts differ in
+  // stores, so a campaign of them on it would file one flow under several shapes: no campaign,
+  // the reason printed, no rerun_campaign.toml (not even an earlier run's) left in the folder.
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "rerun_campaign.toml") << "# an earlier run's\n";
+  std::string text = read(fs::path(VFT_SOURCE_DIR) / "examples/screening/f16_stores.toml");
+  const auto at = text.find("mesh_level = \"coarse\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("mesh_level = \"coarse\"").size(),
+               "mesh_file = \"" + std::string(VFT_SOURCE_DIR) +
+                   "/data/meshes/naca0012/mesh_NACA0012_inv.su2\"");
+  const std::string aircraft = "aircraft = \"../aircraft/generic_fighter.toml\"";
+  const auto a = text.find(aircraft);
+  ASSERT_NE(a, std::string::npos);
+  text.replace(
+      a, aircraft.size(),
+      "aircraft = \"" + std::string(VFT_SOURCE_DIR) + "/examples/aircraft/generic_fighter.toml\"");
+  const fs::path copy = dir_ / "one_mesh.toml";
+  std::ofstream(copy) << text;
+  const auto run = vft({"screen", copy.string(), "-o", out.string(), "-j", "2", "--strip-charts",
+                        "0", "--max-loadouts", "4", "--no-html"});
+  ASSERT_TRUE(run.status.ok()) << run.output;
+  EXPECT_NE(run.output.find("no rerun campaign: "), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("differ in shape but both are meshed by"), std::string::npos)
+      << run.output;
+  EXPECT_FALSE(fs::exists(out / "rerun_campaign.toml"));
 }
 
 TEST_F(ScreenCli, BadFileIsOneLineNamingFileLineAndKey) {
