@@ -76,8 +76,14 @@ std::vector<WorstManeuver> worst_maneuvers(const ScreeningResults& results, std:
     for (std::size_t m = 0; m < c.maneuvers.size(); ++m)
       all.push_back({t, m, c.maneuvers[m].risk, {}});
   }
-  std::stable_sort(all.begin(), all.end(),
-                   [](const WorstManeuver& a, const WorstManeuver& b) { return a.risk > b.risk; });
+  // Equal risks (the many at 2): the more severe maneuver first (criterion.hpp).
+  const auto severity = [&](const WorstManeuver& w) {
+    return results.conditions[w.task].maneuvers[w.maneuver].severity;
+  };
+  std::stable_sort(all.begin(), all.end(), [&](const WorstManeuver& a, const WorstManeuver& b) {
+    if (a.risk != b.risk) return a.risk > b.risk;
+    return severity(a) > severity(b);
+  });
   if (all.size() > n) all.resize(n);
   return all;
 }

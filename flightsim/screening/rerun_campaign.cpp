@@ -92,13 +92,18 @@ std::vector<RerunSweep> rerun_sweeps(const ScreeningSpec& spec, const ScreeningR
     }
   }
   if (spec.rerun.max_cases > 0 && out.size() > static_cast<std::size_t>(spec.rerun.max_cases)) {
-    // The highest risks first: the condition's, then the maneuver's; ties keep the screening's
+    // The highest risks first: the condition's, then the maneuver's; equal risks (the many at
+    // 2) by severity, how far beyond the limit (criterion.hpp); exact ties keep the screening's
     // order, so the choice is deterministic.
     std::stable_sort(out.begin(), out.end(), [&](const RerunSweep& a, const RerunSweep& b) {
       const ConditionResult& ra = results.conditions[a.task];
       const ConditionResult& rb = results.conditions[b.task];
       if (ra.risk != rb.risk) return ra.risk > rb.risk;
-      return ra.maneuvers[a.maneuver].risk > rb.maneuvers[b.maneuver].risk;
+      if (ra.severity != rb.severity) return ra.severity > rb.severity;
+      const ManeuverOutcome& ma = ra.maneuvers[a.maneuver];
+      const ManeuverOutcome& mb = rb.maneuvers[b.maneuver];
+      if (ma.risk != mb.risk) return ma.risk > mb.risk;
+      return ma.severity > mb.severity;
     });
     out.resize(static_cast<std::size_t>(spec.rerun.max_cases));
   }

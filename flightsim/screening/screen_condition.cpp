@@ -124,20 +124,29 @@ void sc_departure_criteria(const ScreeningSpec& spec, const AeroModel& aero,
   }
 }
 
+// The worst criterion is the most severe: risk is severity clamped to [0, 2], so it has the
+// largest risk too, and among criteria at risk 2 the one furthest beyond its limit.
 void sc_score(ConditionResult& r) {
   r.risk = 0;
+  r.severity = -std::numeric_limits<double>::infinity();
   r.worst = 0;
   for (std::size_t i = 0; i < r.criteria.size(); ++i) {
-    if (r.criteria[i].risk > r.risk) {
+    if (r.criteria[i].severity > r.severity) {
+      r.severity = r.criteria[i].severity;
       r.risk = r.criteria[i].risk;
       r.worst = i;
     }
   }
+  if (r.criteria.empty()) r.severity = 0;
   for (auto& m : r.maneuvers) {
     m.risk = 0;
+    m.severity = -std::numeric_limits<double>::infinity();
     for (const auto& c : r.criteria) {
-      if (c.maneuver == m.label) m.risk = std::max(m.risk, c.risk);
+      if (c.maneuver != m.label) continue;
+      m.risk = std::max(m.risk, c.risk);
+      m.severity = std::max(m.severity, c.severity);
     }
+    if (m.severity == -std::numeric_limits<double>::infinity()) m.severity = 0;
   }
 }
 

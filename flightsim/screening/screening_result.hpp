@@ -18,7 +18,8 @@ struct ManeuverOutcome {
   std::string label, name;
   double duration_s = 0;
   ManeuverSummary summary;
-  double risk = 0;  // the largest of its criteria
+  double risk = 0;      // the largest of its criteria
+  double severity = 0;  // likewise (criterion.hpp): ranks equal risks
 };
 
 struct ConditionResult {
@@ -35,7 +36,8 @@ struct ConditionResult {
   std::vector<ManeuverOutcome> maneuvers;
   std::vector<CriterionResult> criteria;  // condition and maneuver criteria together
   double risk = 0;                        // max of the criteria's risks
-  std::size_t worst = 0;                  // index of the criterion with that risk
+  double severity = 0;                    // max of the criteria's severities (ranks equal risks)
+  std::size_t worst = 0;                  // index of the most severe criterion (its risk: risk)
   bool flagged = false;
   std::string flag_reason;  // "threshold", "top_n"
 };

@@ -75,8 +75,10 @@ void apply_flags(const FlagOptions& flags, ScreeningResults& results) {
   if (flags.top_n <= 0) return;
   std::vector<std::size_t> order(c.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return c[a].risk > c[b].risk; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (c[a].risk != c[b].risk) return c[a].risk > c[b].risk;
+    return c[a].severity > c[b].severity;  // equal risks: the more severe first
+  });
   const auto n = std::min(order.size(), static_cast<std::size_t>(flags.top_n));
   for (std::size_t k = 0; k < n; ++k) {
     auto& r = c[order[k]];

@@ -243,7 +243,7 @@ def surrogate(page, data):
             page.table(["part", "points", "parameters", "RMS", "range", "RMS % of range"],
                        [[n, p.get("points", ""), p.get("parameters", ""), p.get("rms", ""),
                          p.get("range", ""),
-                         100 * p["rms"] / p["range"] if p.get("range") else ""]
+                         percent_of_range(p.get("rms"), p.get("range"), p.get("points"))]
                         for n, p in sorted(fit["parts"].items())])
         cv = fit.get("cross_validation")
         if cv:
@@ -278,7 +278,7 @@ def surrogate(page, data):
                 rms = math.sqrt(sum(e * e for e in err) / len(err))
                 rng = max(cfd) - min(cfd)
                 rows.append([c, len(err), rms, max(abs(e) for e in err), rng,
-                             100 * rms / rng if rng > 0 else ""])
+                             percent_of_range(rms, rng, len(err))])
             page.figure(fig, "surrogate_errors.png",
                         "Surrogate against the stored CFD points: parity (top), error against "
                         "alpha (bottom), body axes")
@@ -316,13 +316,26 @@ def png_paths(node):
     return []
 
 
+def percent_of_range(rms, rng, points):
+    """RMS as a percentage of the data's range; where there is no range to measure it by (a term
+    fitted from one value, such as a rate derivative measured at one alpha, or data that do not
+    vary) the cell says so instead of standing blank."""
+    if rms is None or rng is None:
+        return "n/a"
+    if rng > 0:
+        return 100 * rms / rng
+    return "n/a: one value" if points is not None and points <= 1 else "n/a: no range"
+
+
 def error_table(page, title, errors):
     if not errors:
         return
     page.p(html.escape(title) + ":")
     page.table(["coefficient", "points", "RMS", "max |error|", "range", "RMS % of range"],
                [[c, e.get("points", ""), e.get("rms", ""), e.get("max_abs", ""),
-                 e.get("range", ""), e.get("rms_percent_of_range", "")]
+                 e.get("range", ""),
+                 e["rms_percent_of_range"] if e.get("rms_percent_of_range") is not None
+                 else percent_of_range(e.get("rms"), e.get("range"), e.get("points"))]
                 for c, e in errors.items()])
 
 

@@ -3,6 +3,8 @@
 // alpha of the lowest value; a top-N flag the worst maneuver; no trim, no rerun (a comment).
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "flightsim/screening/rerun_campaign.hpp"
 #include "screening_test_support.hpp"
 
@@ -144,6 +146,38 @@ TEST(RerunCampaign, TopCasesOnTheirOwnMeshesCutShort) {
   const std::string full = rerun_campaign_text(spec, res, "/out/rerun.campaign");
   EXPECT_NE(full.find("duration_s = 6.0\n"), std::string::npos);
   EXPECT_EQ(full.find("start_s"), std::string::npos) << full;
+}
+
+// Risk is clamped at 2, so many flagged results tie there; severity, the unclamped 1 - margin /
+// scale, ranks them: a sideslip limit exceeded by 7 deg goes before one exceeded by 1 deg, even
+// when the screening flew the milder one first.
+TEST(RerunCampaign, EqualRisksGoByHowFarBeyondTheLimit) {
+  const CriterionResult mild = make_criterion("beta_limit", "x", 11, 10, -1, 1, "deg");
+  const CriterionResult severe = make_criterion("beta_limit", "x", 17, 10, -7, 1, "deg");
+  EXPECT_EQ(mild.risk, 2.0);
+  EXPECT_EQ(severe.risk, 2.0);
+  EXPECT_DOUBLE_EQ(mild.severity, 2.0);
+  EXPECT_DOUBLE_EQ(severe.severity, 8.0);
+  // A failed trim (margin -infinity) or a non-finite state outranks every finite exceedance.
+  EXPECT_EQ(make_criterion("trim", "", 0, 0, -1e300 * 1e300, 1, "1").severity,
+            std::numeric_limits<double>::infinity());
+
+  ScreeningSpec spec = three_maneuvers();
+  spec.rerun.mesh_file = "/tmp/mesh.su2";
+  spec.rerun.max_cases = 1;
+  ScreeningResults res;
+  res.loadouts.resize(1);
+  double alpha[3] = {8, 5, 27};
+  double two[3] = {0.1, 2.0, 0.3};
+  for (const double severity : {3.0, 8.0}) {  // the milder one first, as screened
+    res.conditions.push_back(flown(alpha, two));
+    res.conditions.back().risk = 2.0;
+    res.conditions.back().severity = severity;
+    res.conditions.back().maneuvers[1].severity = severity;
+  }
+  const auto sweeps = rerun_sweeps(spec, res);
+  ASSERT_EQ(sweeps.size(), 1u);
+  EXPECT_EQ(sweeps[0].task, 1u);  // the more severe, though screened second
 }
 
 }  // namespace
