@@ -28,7 +28,7 @@ namespace {
 using namespace testing;
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& p) {
+std::string slurm_example_text(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream s;
   s << in.rdbuf();
@@ -62,7 +62,7 @@ TEST(SlurmExamples, DynamicCampaignRunsEveryKindThroughTheArray) {
   }
 
   const fs::path file = root / "examples/campaigns/slurm_dynamic.toml";
-  std::string text = read_text(file);
+  std::string text = slurm_example_text(file);
   cut(text, "level = \"medium\"", "level = \"coarse\"");
   cut(text, "fighter_clean_medium.su2", "fighter_clean_coarse.su2");
   cut(text, "fighter_ferry_htail-2_medium.su2", "fighter_ferry_htail-2_coarse.su2");
@@ -80,7 +80,7 @@ TEST(SlurmExamples, DynamicCampaignRunsEveryKindThroughTheArray) {
   std::ofstream(file) << text;
   // The pull-up's first 0.5 s (its first two rows after the header).
   const fs::path history = root / "examples/campaigns/maneuvers/pullup.csv";
-  std::istringstream lines(read_text(history));
+  std::istringstream lines(slurm_example_text(history));
   std::string line, head;
   for (int i = 0; i < 3 && std::getline(lines, line); ++i) head += line + "\n";
   std::ofstream(history) << head;
@@ -103,7 +103,7 @@ TEST(SlurmExamples, DynamicCampaignRunsEveryKindThroughTheArray) {
     EXPECT_EQ(status.cases[i].state, CaseState::done)
         << sweep_kind_name(c.kind) << " " << c.configuration << ": "
         << case_state_name(status.cases[i].state) << " " << status.cases[i].detail << "\n"
-        << read_text(work.case_dir(c.id) / "solve.log");
+        << slurm_example_text(work.case_dir(c.id) / "solve.log");
   }
   const CapturedRun shown = vft({"campaign", "status", file.string()});
   EXPECT_NE(shown.output.find("5 case(s): 5 done"), std::string::npos) << shown.output;
