@@ -208,10 +208,9 @@ void run_screen(const ScreenOptions& o) {
     campaign_note = "no rerun campaign: the file has no [rerun] mesh_file or mesh_level";
   } else if (const std::string text =
                  scr::rerun_campaign_text(spec, results, out / "rerun.campaign");
-             !spec.rerun.mesh_file.empty() && !rerun_campaign_reads(text, out, &campaign_note)) {
-    // One mesh for every configuration, and the flagged loadouts differ in shape: the campaign
-    // reader's error (both shapes, the mesh) instead of a campaign no plan could read.
-  } else {
+             // One mesh for every configuration and flagged loadouts of different shapes: the
+             // reader's error (both shapes, the mesh) is the note, and no campaign is written.
+             spec.rerun.mesh_file.empty() || rerun_campaign_reads(text, out, &campaign_note)) {
     scr::write_text_file(out / "rerun_campaign.toml", text);
     campaign_note = fmt::format("rerun campaign: {} (check it with `vft campaign plan`)",
                                 (out / "rerun_campaign.toml").string());

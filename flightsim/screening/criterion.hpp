@@ -31,6 +31,12 @@ struct CriterionResult {
 double risk_of_margin(double margin, double scale);
 double severity_of_margin(double margin, double scale);
 
+// The ranking every ordered output uses: the higher risk first, equal risks by severity.
+inline bool ranks_above(double risk_a, double severity_a, double risk_b, double severity_b) {
+  if (risk_a != risk_b) return risk_a > risk_b;
+  return severity_a > severity_b;
+}
+
 // A criterion with its risk filled in.
 CriterionResult make_criterion(std::string name, std::string maneuver, double value, double limit,
                                double margin, double scale, std::string unit,

@@ -81,8 +81,7 @@ std::vector<WorstManeuver> worst_maneuvers(const ScreeningResults& results, std:
     return results.conditions[w.task].maneuvers[w.maneuver].severity;
   };
   std::stable_sort(all.begin(), all.end(), [&](const WorstManeuver& a, const WorstManeuver& b) {
-    if (a.risk != b.risk) return a.risk > b.risk;
-    return severity(a) > severity(b);
+    return ranks_above(a.risk, severity(a), b.risk, severity(b));
   });
   if (all.size() > n) all.resize(n);
   return all;

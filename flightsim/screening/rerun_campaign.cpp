@@ -98,12 +98,12 @@ std::vector<RerunSweep> rerun_sweeps(const ScreeningSpec& spec, const ScreeningR
     std::stable_sort(out.begin(), out.end(), [&](const RerunSweep& a, const RerunSweep& b) {
       const ConditionResult& ra = results.conditions[a.task];
       const ConditionResult& rb = results.conditions[b.task];
-      if (ra.risk != rb.risk) return ra.risk > rb.risk;
-      if (ra.severity != rb.severity) return ra.severity > rb.severity;
+      if (ra.risk != rb.risk || ra.severity != rb.severity) {
+        return ranks_above(ra.risk, ra.severity, rb.risk, rb.severity);
+      }
       const ManeuverOutcome& ma = ra.maneuvers[a.maneuver];
       const ManeuverOutcome& mb = rb.maneuvers[b.maneuver];
-      if (ma.risk != mb.risk) return ma.risk > mb.risk;
-      return ma.severity > mb.severity;
+      return ranks_above(ma.risk, ma.severity, mb.risk, mb.severity);
     });
     out.resize(static_cast<std::size_t>(spec.rerun.max_cases));
   }

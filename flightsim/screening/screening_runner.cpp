@@ -76,8 +76,7 @@ void apply_flags(const FlagOptions& flags, ScreeningResults& results) {
   std::vector<std::size_t> order(c.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (c[a].risk != c[b].risk) return c[a].risk > c[b].risk;
-    return c[a].severity > c[b].severity;  // equal risks: the more severe first
+    return ranks_above(c[a].risk, c[a].severity, c[b].risk, c[b].severity);
   });
   const auto n = std::min(order.size(), static_cast<std::size_t>(flags.top_n));
   for (std::size_t k = 0; k < n; ++k) {

@@ -297,7 +297,7 @@ IterationRecord SteadySolver::iterate() {
     }
     // The ILU(0) is each rank's own block (block Jacobi): a singular pivot is one rank's alone,
     // and that rank throwing alone would leave the others waiting in the next collective for
-    // ever (it did: the two-tank fighter at M 0.8, rank 0 spinning for an hour). Agreed by all
+    // ever (it did: the two-tank fighter at M 0.8, rank 0 spinning until killed). Agreed by all
     // ranks, it is met like a runaway: the lower CFL's larger diagonal lambda / CFL makes the
     // pivot blocks better conditioned.
     if (parallel_.any_rank_throws<SingularPivotError>([this] { ilu_.factor(jacobian_); })) {
