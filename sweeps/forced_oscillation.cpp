@@ -58,6 +58,33 @@ double cycle_change(const std::vector<OscillationSample>& h, int per_cycle,
   return worst;
 }
 
+// The largest change of the analysed coefficients' mean and first harmonic between the last two
+// cycles, relative to the last cycle's first-harmonic amplitude: max(|d mean|, |d (in + i out)|)
+// / |in + i out|. The derivatives are those harmonics, so this measures whether they repeat; the
+// loop measure above also sees the higher harmonics (a shock crossing a node) and each sample's
+// own step-to-step noise.
+double harmonic_change(const std::vector<OscillationSample>& h, int per_cycle,
+                       const std::string& kind, double omega) {
+  const std::size_t n = h.size(), m = static_cast<std::size_t>(per_cycle);
+  const auto fit = [&](std::size_t first, const char* name) {
+    std::vector<double> values, phases;
+    for (std::size_t k = first; k < first + m; ++k) {
+      values.push_back(coefficient(h[k], name));
+      phases.push_back(omega * h[k].time_s);
+    }
+    return fit_first_harmonic(values, phases);
+  };
+  double worst = 0;
+  for (const char* name : analysed(kind)) {
+    const HarmonicFit last = fit(n - m, name), before = fit(n - 2 * m, name);
+    const double change = std::max(
+        std::abs(last.mean - before.mean),
+        std::hypot(last.in_phase - before.in_phase, last.out_of_phase - before.out_of_phase));
+    worst = std::max(worst, change / std::max(std::hypot(last.in_phase, last.out_of_phase), 1e-12));
+  }
+  return worst;
+}
+
 void write_outputs(const ForcedOscillationResult& r, const std::filesystem::path& dir,
                    std::vector<std::filesystem::path>& outputs) {
   std::filesystem::create_directories(dir);
@@ -207,6 +234,7 @@ ForcedOscillationResult run_forced_oscillation(const solver::SolverCase& case_in
   spec.bdf2 = u.time_scheme == "bdf2";
   spec.max_inner_iterations = u.max_inner_iterations;
   spec.inner_drop_orders = u.inner_drop_orders;
+  spec.inner_freeze_limiter_after = u.inner_freeze_limiter_after;
   DualTimeStepper stepper(solver, p.dual, spec, c.numerics,
                           harmonic_rotation(axis, pivot, r.amplitude_rad, r.omega_rad_s));
 
@@ -258,8 +286,14 @@ ForcedOscillationResult run_forced_oscillation(const solver::SolverCase& case_in
     r.cycles = cycle;
     if (cycle >= 2) {
       r.cycle_change.push_back(cycle_change(r.history, u.steps_per_period, m.kind));
-      if (out) *out << fmt::format("cycle {}: loop change {:.3e}\n", cycle, r.cycle_change.back());
-      if (cycle >= m.min_cycles && r.cycle_change.back() < m.periodic_tolerance) {
+      r.cycle_harmonic_change.push_back(
+          harmonic_change(r.history, u.steps_per_period, m.kind, r.omega_rad_s));
+      if (out)
+        *out << fmt::format("cycle {}: loop change {:.3e}, harmonic change {:.3e}\n", cycle,
+                            r.cycle_change.back(), r.cycle_harmonic_change.back());
+      const double measured = m.periodic_measure == "harmonics" ? r.cycle_harmonic_change.back()
+                                                                : r.cycle_change.back();
+      if (cycle >= m.min_cycles && measured < m.periodic_tolerance) {
         r.periodic = true;
         break;
       }

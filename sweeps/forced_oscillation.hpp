@@ -7,8 +7,10 @@
 // dual time stepping (solver/unsteady/dual_time.hpp) from the steady solution at the mean
 // attitude, cycle after cycle, until the coefficient loops repeat (the largest change of any
 // sample of the loops of the two analysed coefficients, from one cycle to the next, below
-// periodic_tolerance times the loop's amplitude) or max_cycles. The last cycle's first harmonics
-// (sweeps/fourier.hpp) give, with the reduced rate k A cos(omega t), k = omega l / (2 V):
+// periodic_tolerance times the loop's amplitude; or, with periodic_measure = "harmonics", the
+// change of their mean and first harmonic, the derivatives' own parts) or max_cycles. The last
+// cycle's first harmonics (sweeps/fourier.hpp) give, with the reduced rate k A cos(omega t), k =
+// omega l / (2 V):
 //   pitch (l = c):  CL_alpha, Cm_alpha (in phase / A), CL_q + CL_alphadot, Cm_q + Cm_alphadot
 //                   (out of phase / (k A));
 //   roll (l = b):   Cl_beta sin(alpha), Cn_beta sin(alpha); Cl_p + Cl_betadot sin(alpha),
@@ -57,6 +59,9 @@ struct ForcedOscillationResult {
   int cycles = 0;
   bool periodic = false;
   std::vector<double> cycle_change;  // per cycle from the second: the largest relative change
+  // per cycle from the second: the change of the analysed coefficients' mean and first harmonic
+  // (MotionSpec::periodic_measure)
+  std::vector<double> cycle_harmonic_change;
   // The first harmonics of the last cycle, by coefficient name ("CL", "Cm", "Cl", "Cn", ...).
   std::map<std::string, HarmonicFit> harmonics;
   // The dynamic derivatives of the motion (names as in the header comment, per radian).

@@ -167,6 +167,8 @@ void read_unsteady(const TomlTable& t, UnsteadySpec& u) {
       t.integer_or("max_inner_iterations", u.max_inner_iterations, NumberBounds::closed(1, 10000)));
   u.inner_drop_orders =
       t.number_or("inner_drop_orders", u.inner_drop_orders, NumberBounds::closed(0, 16));
+  u.inner_freeze_limiter_after = static_cast<int>(t.integer_or(
+      "inner_freeze_limiter_after", u.inner_freeze_limiter_after, NumberBounds::closed(-1, 10000)));
 }
 
 void read_motion(const TomlTable& t, MotionSpec& m) {
@@ -187,6 +189,7 @@ void read_motion(const TomlTable& t, MotionSpec& m) {
   if (m.max_cycles < m.min_cycles) throw t.error("max_cycles", "expected max_cycles >= min_cycles");
   m.periodic_tolerance =
       t.number_or("periodic_tolerance", m.periodic_tolerance, NumberBounds::positive());
+  m.periodic_measure = t.choice_or("periodic_measure", {"loops", "harmonics"}, m.periodic_measure);
 }
 
 }  // namespace

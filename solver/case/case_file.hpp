@@ -97,6 +97,10 @@ struct UnsteadySpec {
   int steps = 0;                      // no motion: physical steps
   int max_inner_iterations = 30;
   double inner_drop_orders = 3.0;
+  // Inner iterations of a step after which its limiter is held (-1: recomputed throughout). With
+  // numerics.linear_operator = "newton_krylov" the held limiter lets the rest of the step's
+  // iterations be Newton-Krylov ones (docs/solver.md, "Unsteady runs").
+  int inner_freeze_limiter_after = -1;
 };
 
 // A forced harmonic oscillation of the whole mesh ([motion]) about the pivot: angle(t) =
@@ -114,6 +118,10 @@ struct MotionSpec {
   // Periodic when the largest change of the force and moment coefficient loops from one cycle
   // to the next is below this fraction of their amplitude.
   double periodic_tolerance = 0.01;
+  // What "change" is: "loops", the largest change of any sample of the two loops (relative to
+  // half the loop's range); "harmonics", the largest change of their mean or first harmonic
+  // (relative to the first harmonic's amplitude), the parts the derivatives are made of.
+  std::string periodic_measure = "loops";
 };
 
 // What the result is of, for the database (campaigns fill it in; a hand-written case may omit it).

@@ -13,7 +13,9 @@ DualTimeStepper::DualTimeStepper(SteadySolver& solver, DualMesh& mesh, const Dua
     throw std::invalid_argument("dual time stepping: the time step must be > 0 s");
   }
   inner_.first_order_iterations = 0;
-  inner_.freeze_limiter_after = -1;
+  // Counted from each step's first inner iteration (restart_iterations starts the count and
+  // releases a held limiter), so every step recomputes it before holding it.
+  inner_.freeze_limiter_after = spec.inner_freeze_limiter_after;
   const auto owned = static_cast<std::size_t>(mesh.owned_count) * state_width;
   const auto u = solver.state();
   u_n_.assign(u.begin(), u.begin() + static_cast<std::ptrdiff_t>(owned));

@@ -27,6 +27,11 @@ struct DualTimeSpec {
   bool bdf2 = true;  // false: BDF1 throughout
   int max_inner_iterations = 40;
   double inner_drop_orders = 3.0;
+  // The limiter is recomputed in the first this-many inner iterations of each step and held for
+  // the rest of it (-1: recomputed in all). Held, the residual is a smooth function of the state,
+  // so Newton-Krylov inner iterations (NumericsSpec::linear_operator) can converge the step where
+  // the first-order operator's defect correction stalls (docs/solver.md, "Unsteady runs").
+  int inner_freeze_limiter_after = -1;
 };
 
 struct StepRecord {
@@ -43,8 +48,8 @@ class DualTimeStepper {
  public:
   // `solver` holds U^0 (its state now) and works on `mesh`; `inner` are the numerics of the
   // inner iterations (second order from the first one: first_order_iterations is set to 0, and
-  // the limiter is never frozen). `motion`: empty for a fixed mesh. Throws std::invalid_argument
-  // for a non-positive time step.
+  // the limiter is frozen only as spec.inner_freeze_limiter_after says, anew in each step).
+  // `motion`: empty for a fixed mesh. Throws std::invalid_argument for a non-positive time step.
   DualTimeStepper(SteadySolver& solver, DualMesh& mesh, const DualTimeSpec& spec,
                   const NumericsSpec& inner, RigidMotionLaw motion);
 

@@ -77,7 +77,15 @@ TEST(MotionKeys, ReadsMotionAndImpliesUnsteady) {
   EXPECT_DOUBLE_EQ(*c.motion->omega_rad_s, 50.0);
   EXPECT_DOUBLE_EQ((*c.motion->pivot_m)[2], 0.5);
   EXPECT_EQ(c.unsteady->time_scheme, "bdf2");
+  EXPECT_EQ(c.motion->periodic_measure, "loops");         // the default
+  EXPECT_EQ(c.unsteady->inner_freeze_limiter_after, -1);  // recomputed throughout
   EXPECT_FALSE(solver::read_case_file(write("steady", "")).unsteady.has_value());
+  const auto held = solver::read_case_file(
+      write("held",
+            "[unsteady]\ninner_freeze_limiter_after = 8\n[motion]\nreduced_frequency = 0.1\n"
+            "periodic_measure = \"harmonics\"\n"));
+  EXPECT_EQ(held.unsteady->inner_freeze_limiter_after, 8);
+  EXPECT_EQ(held.motion->periodic_measure, "harmonics");
 }
 
 TEST(MotionKeys, BadInputNamesTheKey) {
@@ -99,6 +107,15 @@ TEST(MotionKeys, BadInputNamesTheKey) {
       message(write("kind", "[motion]\nkind = \"plunge\"\nreduced_frequency = 0.1\n")).find("kind"),
       std::string::npos);
   EXPECT_NE(message(write("nostep", "[unsteady]\nsteps = 10\n")).find("time_step_s"),
+            std::string::npos);
+  const std::string measure = message(
+      write("measure", "[motion]\nreduced_frequency = 0.1\nperiodic_measure = \"phase\"\n"));
+  EXPECT_NE(measure.find("periodic_measure"), std::string::npos) << measure;
+  EXPECT_NE(measure.find("harmonics"), std::string::npos) << measure;  // what is expected
+  EXPECT_NE(message(write("freeze",
+                          "[unsteady]\ninner_freeze_limiter_after = -2\n"
+                          "[motion]\nreduced_frequency = 0.1\n"))
+                .find("inner_freeze_limiter_after"),
             std::string::npos);
 }
 

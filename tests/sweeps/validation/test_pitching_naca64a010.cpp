@@ -1,8 +1,9 @@
 // Validation of a transonic forced pitch oscillation: the NACA 64A010 at M 0.796 pitching 1.01 deg
 // about 0.248 c at omega 106.7 rad/s (k = 0.197), examples/sweeps/naca64a010_pitching.toml on
-// SU2's inviscid mesh (8,606 nodes). The full study (25 vs 50 steps per period, 5 cycles, 40
-// inner iterations) takes about 20 and 40 minutes on this machine and is recorded in
-// docs/validation.md ("Pitching NACA 64A010") with its command; CI runs this shorter check.
+// SU2's inviscid mesh (8,606 nodes). The full study (25 vs 50 steps per period, 5 cycles, each
+// step's inner iterations to 4 orders) takes about 2 and 3 minutes on this machine and is
+// recorded in docs/validation.md ("Pitching NACA 64A010") with its command; CI runs this
+// shorter check.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -22,7 +23,8 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-// 2 cycles of 20 steps with 30 inner iterations each: the first cycle carries the start transient
+// 2 cycles of 20 steps with at most 30 inner iterations each (the case's Newton-Krylov steps take
+// 13-18): the first cycle carries the start transient
 // (loop change 0.35 in the full runs), so this checks the flow the case sets up and the response
 // of the second cycle against linear theory and the full study, not periodicity.
 TEST(PitchingNaca64a010, TransonicLiftAndMomentLoopsAtACoarseSetting) {
@@ -58,19 +60,19 @@ TEST(PitchingNaca64a010, TransonicLiftAndMomentLoopsAtACoarseSetting) {
   // Cm_alpha < 0) and the pitch damping is positive (Cm_q + Cm_alphadot < 0).
   EXPECT_LT(r.derivatives.at("Cm_alpha"), 0.0);
   EXPECT_LT(r.derivatives.at("Cm_q+Cm_alphadot"), 0.0);
-  // Against the full study (50 steps per period, 5 cycles, 40 inner iterations;
-  // docs/validation.md). This setting measured (2026-12-22): CL_alpha 5.593, CL_q + CL_alphadot
-  // -10.889, Cm_alpha -0.5422, Cm_q + Cm_alphadot -2.349 /rad; |CL|/alpha 5.990 at -21.0 deg; loop
-  // change of cycle 2 0.34; 1,200 inner iterations, about 60 s of CPU (577 s wall on the loaded
-  // machine). Its differences from the full study, +0.8 %, -0.7 %, +3.9 %, +1.6 %, are the coarser
-  // time step, the shorter start and the fewer inner iterations; the bounds are about twice them,
+  // Against the full study (50 steps per period, 5 cycles; docs/validation.md). This setting
+  // measured (2026-12-22, the case's held limiter and Newton-Krylov steps): CL_alpha 5.601,
+  // CL_q + CL_alphadot -10.908, Cm_alpha -0.5446, Cm_q + Cm_alphadot -2.345 /rad; |CL|/alpha
+  // 5.999 at -21.0 deg; loop change of cycle 2 0.34; 581 inner iterations, 56 s on the idle
+  // machine. Its differences from the full study, +0.9 %, -0.5 %, +4.2 %, +1.5 %, are the coarser
+  // time step and the shorter start; the bounds are about twice them,
   // so that the check fails when the flow changes (a different shock position moves Cm_alpha by far
   // more) but not for this setting's own error.
   const std::map<std::string, std::pair<double, double>> full = {
-      {"CL_alpha", {5.550, 0.02}},
-      {"CL_q+CL_alphadot", {-10.960, 0.02}},
-      {"Cm_alpha", {-0.5220, 0.08}},
-      {"Cm_q+Cm_alphadot", {-2.311, 0.04}}};
+      {"CL_alpha", {5.552, 0.02}},
+      {"CL_q+CL_alphadot", {-10.965, 0.02}},
+      {"Cm_alpha", {-0.5227, 0.08}},
+      {"Cm_q+Cm_alphadot", {-2.310, 0.04}}};
   for (const auto& [name, reference] : full) {
     const double value = r.derivatives.at(name);
     EXPECT_NEAR(value / reference.first, 1.0, reference.second) << name << " " << value;
