@@ -359,6 +359,9 @@ Sweep read_sweep(const TomlTable& t, std::size_t index, const std::vector<Config
     s.flcs = t.choice_or("flcs", {"none", "f16", "lqr"}, "f16");
     s.throttle = t.number_or("throttle", 0.5, NumberBounds::closed(0.0, 1.0));
     s.duration_s = t.number("duration_s", {0.0, 600.0, true, false});
+    // A count, not a switch: each CFD solution of the trim is a steady run, what the plan costs.
+    s.cfd_trim_max_iterations =
+        static_cast<int>(t.integer_or("cfd_trim_max_iterations", 0, NumberBounds::closed(0, 50)));
     s.alpha_deg = read_grid(t, "alpha_deg", kAlphaBounds, std::vector<double>{0.0});
     s.beta_deg = {0.0};
   }

@@ -68,6 +68,9 @@ struct Sweep {
   std::string flcs;
   double throttle = 0;
   double duration_s = 0;
+  // coupled: start from a trim in CFD (the coupled-run file's [cfd_trim], docs/coupled.md) with
+  // at most this many steady CFD solutions; 0: from the fast model's trim, as before the key
+  int cfd_trim_max_iterations = 0;
 };
 
 // Solver options every case of the campaign gets (names as in the solver's case file).

@@ -145,6 +145,10 @@ nlohmann::json motion_json(const Case& c, const Sweep& sweep) {
                           {"duration_s", sweep.duration_s}};
       // Only when given, so that the ids of coupled cases without parameters stay as they were.
       if (!sweep.maneuver_parameters.empty()) m["parameters"] = sweep.maneuver_parameters;
+      // The same for the trim in CFD: the start it gives is another trajectory's.
+      if (sweep.cfd_trim_max_iterations > 0) {
+        m["cfd_trim_max_iterations"] = sweep.cfd_trim_max_iterations;
+      }
       return m;
     }
   }

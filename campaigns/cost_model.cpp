@@ -39,7 +39,10 @@ double CostModel::modelled_core_seconds(const Case& c, bool warm_started) const 
       return static_solve * (1.0 + 192.0 / kStepsPerStaticSolve);
     case SweepKind::coupled: {
       const double steps = (sweep ? sweep->duration_s : 1.0) * kCoupledStepsPerSecond;
-      return static_solve * (1.0 + steps / kStepsPerStaticSolve);
+      // The trim in CFD adds up to its iteration count of steady solutions, each warm-started
+      // from the one before (the first, from the free stream, is the 1.0 below).
+      const double trim = sweep ? sweep->cfd_trim_max_iterations * kWarmStartFraction : 0.0;
+      return static_solve * (1.0 + trim + steps / kStepsPerStaticSolve);
     }
   }
   return static_solve;

@@ -215,6 +215,11 @@ void write_coupled_run_file(const CampaignSpec& spec, const Case& c, const fs::p
   if (const double d = m.at("duration_s").get<double>(); d > 0) {
     doc.insert("coupling", toml::table{{"duration_s", d}});
   }
+  if (m.contains("cfd_trim_max_iterations")) {
+    doc.insert("cfd_trim",
+               toml::table{{"enabled", true},
+                           {"max_iterations", m.at("cfd_trim_max_iterations").get<int>()}});
+  }
   std::ostringstream text;
   text << "# Written by `vft campaign run-task` for coupled case " << c.id << "\n" << doc << "\n";
   write_file_atomically(file, text.str());

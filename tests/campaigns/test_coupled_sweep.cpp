@@ -1,10 +1,11 @@
 // Coupled sweeps (the reruns `vft screen` writes): reading, validation of the maneuver
-// parameters, expansion into cases whose ids depend on the parameters only when given.
+// parameters and the trim in CFD, expansion into cases whose ids depend on them only when given.
 #include <gtest/gtest.h>
 
 #include "campaign_test_support.hpp"
 #include "campaigns/campaign_file.hpp"
 #include "campaigns/case_expansion.hpp"
+#include "campaigns/cost_model.hpp"
 #include "core/error.hpp"
 
 namespace vft::campaigns {
@@ -69,6 +70,34 @@ TEST(CoupledSweep, ParametersChangeTheIdOnlyWhenGiven) {
                 read_coupled(dir, coupled_text("maneuver_parameters = { load_factor_g = 6.0 }\n")))
                 .cases[0]
                 .id);
+}
+
+// The trim in CFD ([cfd_trim] of the coupled-run file the task writes): another start, so
+// another id, but only when asked for; it costs the plan its steady solutions.
+TEST(CoupledSweep, CfdTrimChangesTheIdAndTheCostOnlyWhenGiven) {
+  ScratchDir dir("cfd-trim");
+  const auto plain_spec = read_coupled(dir, coupled_text(""));
+  const auto trimmed_spec = read_coupled(dir, coupled_text("cfd_trim_max_iterations = 4\n"));
+  EXPECT_EQ(plain_spec.sweeps[0].cfd_trim_max_iterations, 0);
+  EXPECT_EQ(trimmed_spec.sweeps[0].cfd_trim_max_iterations, 4);
+  const auto plain = expand_campaign(plain_spec), trimmed = expand_campaign(trimmed_spec);
+  EXPECT_FALSE(plain.cases[0].shard_case.motion.contains("cfd_trim_max_iterations"));
+  EXPECT_EQ(trimmed.cases[0].shard_case.motion.at("cfd_trim_max_iterations"), 4);
+  EXPECT_NE(plain.cases[0].id, trimmed.cases[0].id);
+  EXPECT_EQ(plain.cases[0].id,
+            expand_campaign(read_coupled(dir, coupled_text("cfd_trim_max_iterations = 0\n")))
+                .cases[0]
+                .id);
+  // Four warm-started steady solutions on top of the flight.
+  const CostModel plain_cost(plain_spec), trimmed_cost(trimmed_spec);
+  EXPECT_GT(trimmed_cost.core_seconds(trimmed.cases[0], false),
+            plain_cost.core_seconds(plain.cases[0], false));
+  try {
+    (void)read_coupled(dir, coupled_text("cfd_trim_max_iterations = 51\n"));
+    FAIL() << "accepted 51 trim solutions";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "sweeps[0].cfd_trim_max_iterations");
+  }
 }
 
 TEST(CoupledSweep, BadParameterIsAnInputErrorNamingTheKey) {
