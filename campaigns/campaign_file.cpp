@@ -299,6 +299,12 @@ std::vector<std::string> read_sweep_configurations(const TomlTable& t,
   return names;
 }
 
+// An unsteady sweep's inner_freeze_limiter_after: -1 (never held) or an inner iteration count.
+int read_limiter_hold(const TomlTable& t) {
+  return static_cast<int>(
+      t.integer_or("inner_freeze_limiter_after", -1, NumberBounds::closed(-1, 500)));
+}
+
 Sweep read_sweep(const TomlTable& t, std::size_t index, const std::vector<Configuration>& configs,
                  const fs::path& base_dir) {
   Sweep s;
@@ -335,12 +341,14 @@ Sweep read_sweep(const TomlTable& t, std::size_t index, const std::vector<Config
         static_cast<int>(t.integer_or("steps_per_cycle", 64, NumberBounds::closed(8, 4096)));
     s.max_inner_iterations = static_cast<int>(t.integer_or(
         "max_inner_iterations", kDefaultInnerIterations, NumberBounds::closed(1, 500)));
+    s.inner_freeze_limiter_after = read_limiter_hold(t);
   } else if (kind == "prescribed_maneuver") {
     s.kind = SweepKind::prescribed_maneuver;
     s.time_history = existing_file(t, "time_history", base_dir, "time-history file");
     s.time_step_s = t.number_or("time_step_s", 0.005, NumberBounds::closed(1e-5, 0.1));
     s.max_inner_iterations = static_cast<int>(t.integer_or(
         "max_inner_iterations", kDefaultInnerIterations, NumberBounds::closed(1, 500)));
+    s.inner_freeze_limiter_after = read_limiter_hold(t);
     // The attitude comes from the time history: one case per configuration, Mach and altitude.
     s.alpha_deg = {0.0};
     s.beta_deg = {0.0};
@@ -359,6 +367,7 @@ Sweep read_sweep(const TomlTable& t, std::size_t index, const std::vector<Config
     s.flcs = t.choice_or("flcs", {"none", "f16", "lqr"}, "f16");
     s.throttle = t.number_or("throttle", 0.5, NumberBounds::closed(0.0, 1.0));
     s.duration_s = t.number("duration_s", {0.0, 600.0, true, false});
+    s.inner_freeze_limiter_after = read_limiter_hold(t);
     // A count, not a switch: each CFD solution of the trim is a steady run, what the plan costs.
     s.cfd_trim_max_iterations =
         static_cast<int>(t.integer_or("cfd_trim_max_iterations", 0, NumberBounds::closed(0, 50)));

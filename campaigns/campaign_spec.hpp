@@ -61,6 +61,10 @@ struct Sweep {
 
   // forced_oscillation and prescribed_maneuver: the dual-time inner iterations of a step at most
   int max_inner_iterations = kDefaultInnerIterations;
+  // forced_oscillation, prescribed_maneuver and coupled: inner iterations of each step after
+  // which its limiter is held, so that Newton-Krylov numerics converge the rest of the step
+  // (solver/unsteady/dual_time.hpp); -1: recomputed throughout
+  int inner_freeze_limiter_after = -1;
 
   // coupled: maneuver (name or file), FLCS and engine options handed to the task as given
   std::string maneuver;

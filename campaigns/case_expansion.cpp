@@ -118,6 +118,15 @@ nlohmann::json solver_options_json(const CampaignSpec& spec) {
   return options;
 }
 
+// The held limiter of an unsteady sweep's steps, in its motion only when set: it changes the
+// steps' converged states (slightly: the limiter is an earlier iteration's), and the ids of the
+// cases run before the key existed stay.
+void add_limiter_hold(const Sweep& sweep, nlohmann::json& motion) {
+  if (sweep.inner_freeze_limiter_after >= 0) {
+    motion["inner_freeze_limiter_after"] = sweep.inner_freeze_limiter_after;
+  }
+}
+
 nlohmann::json motion_json(const Case& c, const Sweep& sweep) {
   switch (c.kind) {
     case SweepKind::static_sweep:
@@ -132,12 +141,16 @@ nlohmann::json motion_json(const Case& c, const Sweep& sweep) {
       if (sweep.max_inner_iterations != kDefaultInnerIterations) {
         m["max_inner_iterations"] = sweep.max_inner_iterations;
       }
+      add_limiter_hold(sweep, m);
       return m;
     }
-    case SweepKind::prescribed_maneuver:
-      return {{"time_history_sha256", hash_file(*sweep.time_history)},
-              {"time_step_s", sweep.time_step_s},
-              {"max_inner_iterations", sweep.max_inner_iterations}};
+    case SweepKind::prescribed_maneuver: {
+      nlohmann::json m = {{"time_history_sha256", hash_file(*sweep.time_history)},
+                          {"time_step_s", sweep.time_step_s},
+                          {"max_inner_iterations", sweep.max_inner_iterations}};
+      add_limiter_hold(sweep, m);
+      return m;
+    }
     case SweepKind::coupled: {
       nlohmann::json m = {{"maneuver", sweep.maneuver},
                           {"flcs", sweep.flcs},
@@ -149,6 +162,7 @@ nlohmann::json motion_json(const Case& c, const Sweep& sweep) {
       if (sweep.cfd_trim_max_iterations > 0) {
         m["cfd_trim_max_iterations"] = sweep.cfd_trim_max_iterations;
       }
+      add_limiter_hold(sweep, m);
       return m;
     }
   }

@@ -178,9 +178,13 @@ void write_solver_case_file(const CampaignSpec& spec, const Case& c, const fs::p
     // `cycles` cycles (at least 2, to judge periodicity).
     const auto& m = c.shard_case.motion;
     const int cycles = m.at("cycles").get<int>();
-    doc.insert("unsteady", toml::table{{"steps_per_period", m.at("steps_per_cycle").get<int>()},
-                                       {"max_inner_iterations",
-                                        m.value("max_inner_iterations", kDefaultInnerIterations)}});
+    toml::table unsteady{
+        {"steps_per_period", m.at("steps_per_cycle").get<int>()},
+        {"max_inner_iterations", m.value("max_inner_iterations", kDefaultInnerIterations)}};
+    if (m.contains("inner_freeze_limiter_after")) {
+      unsteady.insert("inner_freeze_limiter_after", m.at("inner_freeze_limiter_after").get<int>());
+    }
+    doc.insert("unsteady", unsteady);
     doc.insert("motion", toml::table{{"kind", m.at("axis").get<std::string>()},
                                      {"amplitude_deg", m.at("amplitude_deg").get<double>()},
                                      {"reduced_frequency", m.at("reduced_frequency").get<double>()},
@@ -212,9 +216,12 @@ void write_coupled_run_file(const CampaignSpec& spec, const Case& c, const fs::p
     flight.insert("maneuver_parameters", parameters);
   }
   toml::table doc{{"flight", flight}};
-  if (const double d = m.at("duration_s").get<double>(); d > 0) {
-    doc.insert("coupling", toml::table{{"duration_s", d}});
+  toml::table coupling;
+  if (const double d = m.at("duration_s").get<double>(); d > 0) coupling.insert("duration_s", d);
+  if (m.contains("inner_freeze_limiter_after")) {
+    coupling.insert("inner_freeze_limiter_after", m.at("inner_freeze_limiter_after").get<int>());
   }
+  if (!coupling.empty()) doc.insert("coupling", coupling);
   if (m.contains("cfd_trim_max_iterations")) {
     doc.insert("cfd_trim",
                toml::table{{"enabled", true},
@@ -232,6 +239,9 @@ void write_maneuver_file(const Sweep& sweep, const fs::path& file) {
   toml::table maneuver{{"history", fs::absolute(*sweep.time_history).string()},
                        {"time_step_s", sweep.time_step_s},
                        {"max_inner_iterations", sweep.max_inner_iterations}};
+  if (sweep.inner_freeze_limiter_after >= 0) {
+    maneuver.insert("inner_freeze_limiter_after", sweep.inner_freeze_limiter_after);
+  }
   std::ostringstream text;
   text << "# Written by `vft campaign run-task` for a prescribed-maneuver case\n"
        << toml::table{{"maneuver", maneuver}} << "\n";

@@ -50,6 +50,16 @@ void write_run_outputs(const solver::PreparedCase& p, CoupledRunResult& r,
 
 // The CFD trim's iterations (rank 0): one row per CFD solution; the offset columns of the last
 // row are what a restart trims with again (17 digits: the same trim to the last bit).
+// The physical steps and their inner iterations, for both kinds of controller.
+solver::DualTimeSpec dual_time_of(const CoupledRunSpec& spec) {
+  solver::DualTimeSpec t;
+  t.time_step_s = spec.time_step_s;
+  t.max_inner_iterations = spec.max_inner_iterations;
+  t.inner_drop_orders = spec.inner_drop_orders;
+  t.inner_freeze_limiter_after = spec.inner_freeze_limiter_after;
+  return t;
+}
+
 void write_cfd_trim_file(const std::filesystem::path& path, const CoupledCfdTrim& t) {
   std::filesystem::create_directories(path.parent_path());
   std::ofstream f(path);
@@ -101,9 +111,7 @@ CoupledRunResult run_with_library(const CoupledRunSpec& spec, const solver::Solv
   if (!spec.restart) r.steady_iterations = solver.run().iterations;
   SharedLibraryController controller(spec.controller_library, spec.controller_options);
   CoupledLoopSpec ls;
-  ls.time.time_step_s = spec.time_step_s;
-  ls.time.max_inner_iterations = spec.max_inner_iterations;
-  ls.time.inner_drop_orders = spec.inner_drop_orders;
+  ls.time = dual_time_of(spec);
   ls.corrector_passes = spec.corrector_passes;
   ls.inlet_marker = spec.inlet_marker;
   ls.nozzle_marker = spec.nozzle_marker;
@@ -287,9 +295,7 @@ CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCas
   CoupledFlightController controller(flown.model, flown.aero, *flcs, make_pilot, trimmed.state, fs);
 
   CoupledLoopSpec ls;
-  ls.time.time_step_s = spec.time_step_s;
-  ls.time.max_inner_iterations = spec.max_inner_iterations;
-  ls.time.inner_drop_orders = spec.inner_drop_orders;
+  ls.time = dual_time_of(spec);
   ls.corrector_passes = spec.corrector_passes;
   ls.inlet_marker = spec.inlet_marker;
   ls.nozzle_marker = spec.nozzle_marker;

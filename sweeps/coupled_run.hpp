@@ -52,6 +52,10 @@ struct CoupledRunSpec {
   double integration_step_s = 1.0 / 200.0;
   int max_inner_iterations = 30;
   double inner_drop_orders = 3.0;
+  // Inner iterations of each step with the limiter recomputed before it is held for the rest
+  // (-1: recomputed throughout), so that with Newton-Krylov numerics the rest converge the step
+  // (solver/unsteady/dual_time.hpp).
+  int inner_freeze_limiter_after = -1;
   std::optional<std::array<double, 3>> cg_mesh_m;  // default: the case's moment reference
   int checkpoint_every = 0;                        // steps; 0: only at the end
   bool restart = false;  // continue from the output directory's coupled_checkpoint.h5

@@ -55,6 +55,8 @@ CoupledRunSpec read_coupled_run_file(const std::filesystem::path& path) {
         "max_inner_iterations", s.max_inner_iterations, NumberBounds::closed(1, 500)));
     s.inner_drop_orders =
         c->number_or("inner_drop_orders", s.inner_drop_orders, NumberBounds::closed(0.5, 12));
+    s.inner_freeze_limiter_after = static_cast<int>(c->integer_or(
+        "inner_freeze_limiter_after", s.inner_freeze_limiter_after, NumberBounds::closed(-1, 500)));
     if (const auto cg = c->optional_number_array("cg_mesh_m", 3)) {
       s.cg_mesh_m = std::array<double, 3>{(*cg)[0], (*cg)[1], (*cg)[2]};
     }

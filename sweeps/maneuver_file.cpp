@@ -19,6 +19,8 @@ ManeuverSpec read_maneuver_file(const std::filesystem::path& path) {
       m.integer_or("max_inner_iterations", s.max_inner_iterations, NumberBounds::closed(1, 1000)));
   s.inner_drop_orders =
       m.number_or("inner_drop_orders", s.inner_drop_orders, NumberBounds::closed(0.1, 14));
+  s.inner_freeze_limiter_after = static_cast<int>(m.integer_or(
+      "inner_freeze_limiter_after", s.inner_freeze_limiter_after, NumberBounds::closed(-1, 1000)));
   s.bdf2 = m.choice_or("time_scheme", {"bdf2", "bdf1"}, "bdf2") == "bdf2";
   for (const TomlTable& t : root.table_array("surfaces")) {
     ReplaySurface r;

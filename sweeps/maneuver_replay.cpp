@@ -342,6 +342,7 @@ ManeuverReplayResult run_maneuver_replay(const solver::SolverCase& case_in,
   dual.bdf2 = spec.bdf2;
   dual.max_inner_iterations = spec.max_inner_iterations;
   dual.inner_drop_orders = spec.inner_drop_orders;
+  dual.inner_freeze_limiter_after = spec.inner_freeze_limiter_after;
   DualTimeStepper stepper(solver, p.dual, dual, c.numerics,
                           replay_motion(kin, b, u_inf, reference, t0));
   if (transpiration) stepper.set_control_surfaces(&*transpiration);

@@ -49,14 +49,16 @@ struct ManeuverSpec {
   std::optional<double> start_time_s, end_time_s;  // default: the history's first and last time
   int max_inner_iterations = 30;
   double inner_drop_orders = 3.0;
+  int inner_freeze_limiter_after = -1;  // solver/unsteady/dual_time.hpp; -1: never held
   bool bdf2 = true;
   std::vector<ReplaySurface> surfaces;
 };
 
 // The maneuver file (TOML): [maneuver] history = "file.csv" (relative to the maneuver file),
 // time_step_s, optional start_time_s, end_time_s, max_inner_iterations, inner_drop_orders,
-// time_scheme ("bdf2" | "bdf1"); [[surfaces]] name, markers, hinge_point_m, hinge_axis, column.
-// InputError naming the file and key on a bad entry (unknown keys too).
+// inner_freeze_limiter_after, time_scheme ("bdf2" | "bdf1"); [[surfaces]] name, markers,
+// hinge_point_m, hinge_axis, column. InputError naming the file and key on a bad entry (unknown
+// keys too).
 [[nodiscard]] ManeuverSpec read_maneuver_file(const std::filesystem::path& path);
 
 struct ManeuverSample {

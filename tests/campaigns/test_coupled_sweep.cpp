@@ -100,6 +100,46 @@ TEST(CoupledSweep, CfdTrimChangesTheIdAndTheCostOnlyWhenGiven) {
   }
 }
 
+// The held limiter of the steps: in the motion (so the id) only when set, for each unsteady kind.
+TEST(CoupledSweep, HeldLimiterEntersTheIdOnlyWhenSet) {
+  ScratchDir dir("limiter-hold");
+  const auto plain = expand_campaign(read_coupled(dir, coupled_text("")));
+  const auto held =
+      expand_campaign(read_coupled(dir, coupled_text("inner_freeze_limiter_after = 10\n")));
+  EXPECT_FALSE(plain.cases[0].shard_case.motion.contains("inner_freeze_limiter_after"));
+  EXPECT_EQ(held.cases[0].shard_case.motion.at("inner_freeze_limiter_after"), 10);
+  EXPECT_NE(plain.cases[0].id, held.cases[0].id);
+  EXPECT_EQ(plain.cases[0].id,
+            expand_campaign(read_coupled(dir, coupled_text("inner_freeze_limiter_after = -1\n")))
+                .cases[0]
+                .id);
+  const auto oscillation = [&](const std::string& extra) {
+    return expand_campaign(read_campaign_string(campaign_text(R"(
+[[configurations]]
+name = "clean"
+
+[[sweeps]]
+kind = "forced_oscillation"
+mach = 0.6
+axis = "pitch"
+amplitude_deg = 1.0
+reduced_frequency = 0.1
+)" + extra),
+                                                "oscillation.toml", dir.path()));
+  };
+  EXPECT_FALSE(oscillation("").cases[0].shard_case.motion.contains("inner_freeze_limiter_after"));
+  EXPECT_EQ(oscillation("inner_freeze_limiter_after = 8\n")
+                .cases[0]
+                .shard_case.motion.at("inner_freeze_limiter_after"),
+            8);
+  try {
+    (void)oscillation("inner_freeze_limiter_after = -2\n");
+    FAIL() << "accepted a hold of -2";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "sweeps[0].inner_freeze_limiter_after");
+  }
+}
+
 TEST(CoupledSweep, BadParameterIsAnInputErrorNamingTheKey) {
   ScratchDir dir("bad");
   try {

@@ -126,6 +126,7 @@ TEST(ManeuverFile, ReadsTheReplayAndRejectsBadKeys) {
 history = "pitch.csv"
 time_step_s = 0.01
 max_inner_iterations = 20
+inner_freeze_limiter_after = 6
 [[surfaces]]
 name = "flap"
 markers = ["flap"]
@@ -137,6 +138,7 @@ column = "elevator_deg"
   EXPECT_EQ(s.history, good.parent_path() / "pitch.csv");  // relative to the maneuver file
   EXPECT_EQ(s.time_step_s, 0.01);
   EXPECT_EQ(s.max_inner_iterations, 20);
+  EXPECT_EQ(s.inner_freeze_limiter_after, 6);
   ASSERT_EQ(s.surfaces.size(), 1u);
   EXPECT_EQ(s.surfaces[0].column, "elevator_deg");
   EXPECT_EQ(s.surfaces[0].hinge_axis[2], -1.0);

@@ -174,6 +174,7 @@ TEST(CoupledRunFile, ReadsItsKeysAndRejectsUnknownOnes) {
                      "[flight.maneuver_parameters]\npulse_s = 0.4\n"
                      "[coupling]\nduration_s = 2.0\ntime_step_s = 0.005\ncorrector_passes = 1\n"
                      "control_increments = false\ncg_mesh_m = [1.0, 0.0, 0.5]\n"
+                     "inner_freeze_limiter_after = 10\n"
                      "[cfd_trim]\nmax_iterations = 4\ncm_tolerance = 1e-4\n"
                      "[controller]\nlibrary = \"libx.so\"\noptions = \"a b\"\n"));
   EXPECT_DOUBLE_EQ(spec.mach, 0.6);
@@ -182,6 +183,7 @@ TEST(CoupledRunFile, ReadsItsKeysAndRejectsUnknownOnes) {
   EXPECT_DOUBLE_EQ(spec.time_step_s, 0.005);
   EXPECT_EQ(spec.corrector_passes, 1);
   EXPECT_FALSE(spec.control_increments);
+  EXPECT_EQ(spec.inner_freeze_limiter_after, 10);
   EXPECT_TRUE(spec.cfd_trim);  // a [cfd_trim] table turns it on
   EXPECT_EQ(spec.cfd_trim_max_iterations, 4);
   EXPECT_DOUBLE_EQ(spec.cfd_trim_cm_tolerance, 1e-4);
