@@ -14,7 +14,7 @@
 #include "solver/case/case_file.hpp"
 #include "solver/steady/run_case.hpp"
 #include "sweeps/forced_oscillation.hpp"
-#include "tests/solver/naca_ogrid.hpp"
+#include "tests/sweeps/pitching_example_case.hpp"
 #include "tests/sweeps/possio_lift.hpp"
 
 namespace vft::sweeps {
@@ -25,21 +25,13 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // The example case (M 0.2, 0.5 deg about the quarter chord, k 0.1, BDF2 with 24 steps per
 // period) on an O-grid written by the test: `n` points around, `layers` layers to 30 chords.
 solver::SolverCase pitching_case(const std::string& name, int n, int layers) {
-  auto c = solver::read_case_file(std::filesystem::path(VFT_SOURCE_DIR) /
-                                  "examples/solver/naca0012_pitching_m020.toml");
-  const auto dir = std::filesystem::path(VFT_BINARY_DIR) / "test-output" / name;
-  std::filesystem::create_directories(dir);
   vft::testing::NacaOgrid grid;
   grid.n = n;
   grid.layers = layers;
   grid.radius = 30.0;
   grid.first_layer = 0.01;
-  vft::testing::write_naca_ogrid(dir / "naca0012.su2", grid);
-  c.mesh_file = dir / "naca0012.su2";
-  c.output.directory = dir;
-  c.output.hdf5_fields = false;
-  c.output.surface_vtu = false;
-  return c;
+  return vft::testing::pitching_example_on(
+      std::filesystem::path(VFT_BINARY_DIR) / "test-output" / name, grid);
 }
 
 // The inner iterations decide the phase. Each step's pseudo-time iteration (first-order Jacobian,

@@ -17,7 +17,7 @@
 #include "solver/case/case_file.hpp"
 #include "sweeps/forced_oscillation.hpp"
 #include "sweeps/fourier.hpp"
-#include "tests/solver/naca_ogrid.hpp"
+#include "tests/sweeps/pitching_example_case.hpp"
 
 namespace vft::sweeps {
 namespace {
@@ -27,20 +27,13 @@ namespace fs = std::filesystem;
 // The NACA 0012 pitching example moved to M 0.75 (a weak shock on each surface, so the
 // Venkatakrishnan limiter acts) on a small O-grid: 1 deg at k = 0.1, 8 steps per period.
 solver::SolverCase transonic_pitching_case(const std::string& name) {
-  auto c = solver::read_case_file(fs::path(VFT_SOURCE_DIR) /
-                                  "examples/solver/naca0012_pitching_m020.toml");
-  const auto dir = fs::path(VFT_BINARY_DIR) / "test-output" / "held-limiter" / name;
-  fs::create_directories(dir);
   vft::testing::NacaOgrid grid;
   grid.n = 48;
   grid.layers = 16;
   grid.radius = 20.0;
   grid.first_layer = 0.02;
-  vft::testing::write_naca_ogrid(dir / "naca0012.su2", grid);
-  c.mesh_file = dir / "naca0012.su2";
-  c.output.directory = dir;
-  c.output.hdf5_fields = false;
-  c.output.surface_vtu = false;
+  auto c = vft::testing::pitching_example_on(
+      fs::path(VFT_BINARY_DIR) / "test-output" / "held-limiter" / name, grid);
   c.flow.mach = 0.75;
   c.numerics.limiter = "venkatakrishnan";
   c.numerics.cfl_max = 200.0;
@@ -62,7 +55,7 @@ struct LoadDifference {
   double cl = 0, cm = 0;
 };
 
-LoadDifference largest_difference(const ForcedOscillationResult& a,
+LoadDifference largest_load_difference(const ForcedOscillationResult& a,
                                   const ForcedOscillationResult& b) {
   LoadDifference d;
   for (std::size_t k = 0; k < a.history.size(); ++k) {
@@ -103,8 +96,8 @@ TEST(HeldLimiterSteps, NewtonKrylovConvergesEachStepToTheSameLoads) {
     cl_range = std::max(cl_range, std::abs(held.history[k].CL - held.history[0].CL));
     cm_range = std::max(cm_range, std::abs(held.history[k].Cm - held.history[0].Cm));
   }
-  const LoadDifference hold = largest_difference(held, later);
-  const LoadDifference chatter = largest_difference(held, recomputed);
+  const LoadDifference hold = largest_load_difference(held, later);
+  const LoadDifference chatter = largest_load_difference(held, recomputed);
   std::cout << "inner iterations: recomputed " << recomputed.inner_iterations << ", held after 8 "
             << held.inner_iterations << ", after 16 " << later.inner_iterations
             << "; held after 8 against 16: CL " << hold.cl << ", Cm " << hold.cm

@@ -17,7 +17,7 @@
 #include "solver/case/case_file.hpp"
 #include "sweeps/forced_oscillation.hpp"
 #include "sweeps/maneuver_replay.hpp"
-#include "tests/solver/naca_ogrid.hpp"
+#include "tests/sweeps/pitching_example_case.hpp"
 
 namespace vft::sweeps {
 namespace {
@@ -28,19 +28,12 @@ constexpr double kPi = std::numbers::pi;
 // The NACA 0012 pitching example (M 0.2, about the quarter chord) on a small O-grid, 1 deg at
 // k = 0.1, 16 steps per period, 2 cycles of 12 inner iterations: seconds, not accuracy.
 solver::SolverCase small_pitching_case(const fs::path& dir) {
-  auto c = solver::read_case_file(fs::path(VFT_SOURCE_DIR) /
-                                  "examples/solver/naca0012_pitching_m020.toml");
-  fs::create_directories(dir);
   vft::testing::NacaOgrid grid;
   grid.n = 48;
   grid.layers = 16;
   grid.radius = 20.0;
   grid.first_layer = 0.02;
-  vft::testing::write_naca_ogrid(dir / "naca0012.su2", grid);
-  c.mesh_file = dir / "naca0012.su2";
-  c.output.directory = dir;
-  c.output.hdf5_fields = false;
-  c.output.surface_vtu = false;
+  auto c = vft::testing::pitching_example_on(dir, grid);
   c.convergence.max_iterations = 150;
   c.motion->amplitude_deg = 1.0;
   c.motion->min_cycles = 2;
