@@ -96,7 +96,7 @@ const std::vector<ExampleRow>& example_rows() {
        "#SBATCH"},
       {"SolveFighterCoarseFewIterations",
        {"solver/fighter_coarse_m06.toml", "coupled/pitch_doublet.toml",
-        "campaigns/demo_fighter.toml"},
+        "coupled/pitch_doublet_trimmed.toml", "campaigns/demo_fighter.toml"},
        // The mesh its header says to make first (coarse, clean; from the shared cache, as the
        // header's `vft mesh` command makes it), then 3 solver iterations: the
        // case reads, every marker has its boundary, the coefficients come out (convergence is
@@ -111,6 +111,15 @@ const std::vector<ExampleRow>& example_rows() {
         "examples/coupled/pitch_doublet.toml --max-iterations 3 --quiet",
         "{vft} compare demo-output/fighter/solve_coarse_m06 --spec "
         "examples/coupled/pitch_doublet.toml",
+        // The trimmed doublet (transpiring surfaces, trim in CFD, held limiter) cut alike: 2 trim
+        // solutions of 3 iterations, 2 steps of 3 inner iterations; the trim and the flight report.
+        "sed -i 's/^duration_s = 3.0/duration_s = 0.02/; s/^max_iterations = 6/max_iterations = "
+        "2/; "
+        "s/^max_inner_iterations = 30/max_inner_iterations = 3/' "
+        "examples/coupled/pitch_doublet_trimmed.toml",
+        "{vft} solve examples/solver/fighter_coarse_m06.toml --coupled "
+        "examples/coupled/pitch_doublet_trimmed.toml --max-iterations 3 > trimmed.log && grep "
+        "-c '^CFD trim: alpha' trimmed.log && grep '^coupled run: 2 steps' trimmed.log",
         // Then make demo's fighter campaign on that mesh at a coarse setting: the clean
         // configuration only (the loadouts' meshes are a minute more), 3 iterations a static
         // point, its forced oscillation left out (16 steps of 30 inner iterations on the fighter;
