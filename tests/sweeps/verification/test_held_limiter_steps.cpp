@@ -56,7 +56,7 @@ struct LoadDifference {
 };
 
 LoadDifference largest_load_difference(const ForcedOscillationResult& a,
-                                  const ForcedOscillationResult& b) {
+                                       const ForcedOscillationResult& b) {
   LoadDifference d;
   for (std::size_t k = 0; k < a.history.size(); ++k) {
     d.cl = std::max(d.cl, std::abs(a.history[k].CL - b.history[k].CL));
