@@ -77,6 +77,15 @@ TEST(SlurmExamples, DynamicCampaignRunsEveryKindThroughTheArray) {
   cut(text, "duration_s = 2.0", "duration_s = 0.02");
   cut(text, "max_iterations = 300", "max_iterations = 30");
   cut(text, "ranks_per_case = 4\ntime_limit_min = 240", "ranks_per_case = 2\ntime_limit_min = 15");
+  // Every unsteady sweep holds its steps' limiter after 10 inner iterations; here after 2 of the
+  // 3, so that the held, Newton-Krylov part of each step runs through the array too.
+  const std::string hold = "inner_freeze_limiter_after = 10";
+  std::size_t holds = 0;
+  for (auto at = text.find(hold); at != std::string::npos; at = text.find(hold, at + 1)) {
+    text.replace(at, hold.size(), "inner_freeze_limiter_after = 2");
+    ++holds;
+  }
+  EXPECT_EQ(holds, 4u) << "the example's unsteady sweeps no longer all hold the limiter";
   std::ofstream(file) << text;
   // The pull-up's first 0.5 s (its first two rows after the header).
   const fs::path history = root / "examples/campaigns/maneuvers/pullup.csv";
