@@ -58,6 +58,17 @@ double cycle_change(const std::vector<OscillationSample>& h, int per_cycle,
   return worst;
 }
 
+// The first harmonic of one coefficient over the cycle of `per_cycle` samples from `first`.
+HarmonicFit fit_cycle(const std::vector<OscillationSample>& h, std::size_t first,
+                      std::size_t per_cycle, double omega, const char* name) {
+  std::vector<double> values, phases;
+  for (std::size_t k = first; k < first + per_cycle; ++k) {
+    values.push_back(coefficient(h[k], name));
+    phases.push_back(omega * h[k].time_s);
+  }
+  return fit_first_harmonic(values, phases);
+}
+
 // The largest change of the analysed coefficients' mean and first harmonic between the last two
 // cycles, relative to the last cycle's first-harmonic amplitude: max(|d mean|, |d (in + i out)|)
 // / |in + i out|. The derivatives are those harmonics, so this measures whether they repeat; the
@@ -66,17 +77,10 @@ double cycle_change(const std::vector<OscillationSample>& h, int per_cycle,
 double harmonic_change(const std::vector<OscillationSample>& h, int per_cycle,
                        const std::string& kind, double omega) {
   const std::size_t n = h.size(), m = static_cast<std::size_t>(per_cycle);
-  const auto fit = [&](std::size_t first, const char* name) {
-    std::vector<double> values, phases;
-    for (std::size_t k = first; k < first + m; ++k) {
-      values.push_back(coefficient(h[k], name));
-      phases.push_back(omega * h[k].time_s);
-    }
-    return fit_first_harmonic(values, phases);
-  };
   double worst = 0;
   for (const char* name : analysed(kind)) {
-    const HarmonicFit last = fit(n - m, name), before = fit(n - 2 * m, name);
+    const HarmonicFit last = fit_cycle(h, n - m, m, omega, name);
+    const HarmonicFit before = fit_cycle(h, n - 2 * m, m, omega, name);
     const double change = std::max(
         std::abs(last.mean - before.mean),
         std::hypot(last.in_phase - before.in_phase, last.out_of_phase - before.out_of_phase));
@@ -302,12 +306,8 @@ ForcedOscillationResult run_forced_oscillation(const solver::SolverCase& case_in
 
   // First harmonics of the last cycle.
   const std::size_t n = r.history.size(), per = static_cast<std::size_t>(u.steps_per_period);
-  std::vector<double> phases;
-  for (std::size_t k = n - per; k < n; ++k) phases.push_back(r.omega_rad_s * r.history[k].time_s);
   for (const char* name : {"CL", "CD", "CX", "CY", "CZ", "Cl", "Cm", "Cn"}) {
-    std::vector<double> values;
-    for (std::size_t k = n - per; k < n; ++k) values.push_back(coefficient(r.history[k], name));
-    r.harmonics[name] = fit_first_harmonic(values, phases);
+    r.harmonics[name] = fit_cycle(r.history, n - per, per, r.omega_rad_s, name);
   }
   r.derivatives = dynamic_derivatives(m.kind, r.harmonics, r.amplitude_rad, r.reduced_frequency);
   if (out) {
