@@ -1,7 +1,9 @@
 // `vft compare COUPLED_DIR --spec COUPLED.toml [-o DIR]`: a coupled run (its coupled.csv) against
 // the fast simulation of the same maneuver (sweeps/coupled_compare.hpp): compare.csv with the
 // differences in alpha, beta, p, q, r and nz at the coupled instants, compare.json with their
-// largest and RMS values, and compare.png (scripts/coupled-compare-plot, Debian's matplotlib).
+// largest and RMS values and the short period identified from each history (the same
+// equation-error estimate on both: frequency and damping ratio), and compare.png
+// (scripts/coupled-compare-plot, Debian's matplotlib).
 #include <fmt/format.h>
 
 #include <cstdlib>
@@ -13,8 +15,10 @@
 
 #include "campaigns/shell_quote.hpp"
 #include "cli/commands.hpp"
+#include "cli/coupled_aero_model.hpp"
 #include "sweeps/coupled_compare.hpp"
 #include "sweeps/coupled_run_file.hpp"
+#include "trim/short_period_identification.hpp"
 
 namespace vft::cli {
 namespace {
@@ -24,13 +28,44 @@ struct CompareOptions {
   std::string spec;     // the coupled-run file
   std::string out_dir;  // default: next to coupled.csv
   bool no_plot = false;
+  double identify_from_s = 0;    // the short-period identification's window
+  double identify_to_s = 1e300;  // (default: the whole history)
 };
+
+// The short period of one history by the equation-error method (trim/short_period_
+// identification.hpp), as JSON, printed; a history that does not determine it (no elevator
+// motion: a roll, a rudder doublet) prints why and gives null.
+nlohmann::json short_period_of(const flightsim::TimeHistory& h, const char* which,
+                               const CompareOptions& o) {
+  try {
+    const auto r =
+        trim::identify_short_period(h.column("time_s"), h.column("alpha_rad"), h.column("q_rad_s"),
+                                    h.column("elevator_rad"), o.identify_from_s, o.identify_to_s);
+    std::cout << fmt::format("  {:8s} {}\n", which, r.describe());
+    return {{"natural_frequency_rad_s", r.natural_frequency_rad_s},
+            {"damping_ratio", r.damping_ratio},
+            {"oscillatory", r.oscillatory},
+            {"z_alpha", r.z_alpha},
+            {"z_q", r.z_q},
+            {"z_delta", r.z_delta},
+            {"m_alpha", r.m_alpha},
+            {"m_q", r.m_q},
+            {"m_delta", r.m_delta},
+            {"alpha_relative_rms", r.alpha_relative_rms},
+            {"q_relative_rms", r.q_relative_rms},
+            {"samples", r.samples}};
+  } catch (const std::invalid_argument& e) {
+    std::cout << fmt::format("  {:8s} not identified: {}\n", which, e.what());
+    return nullptr;
+  }
+}
 
 void run_compare(const CompareOptions& o) {
   std::filesystem::path csv = o.coupled;
   if (std::filesystem::is_directory(csv)) csv /= "coupled.csv";
   const auto coupled = sweeps::read_history_csv(csv);
-  const auto spec = sweeps::read_coupled_run_file(o.spec);
+  auto spec = sweeps::read_coupled_run_file(o.spec);
+  load_coupled_aero_model(spec);
   const auto fast = sweeps::fast_simulation(spec);
   const auto c = sweeps::compare_histories(coupled, fast);
   const std::filesystem::path dir =
@@ -45,6 +80,21 @@ void run_compare(const CompareOptions& o) {
     summary[q] = {{"max_abs_difference", s.max_abs}, {"rms_difference", s.rms}};
     std::cout << fmt::format("  {:10s} max |difference| {:.4g}  RMS {:.4g}\n", q, s.max_abs, s.rms);
   }
+  std::cout << "short period (equation error, alpha, q and elevator):\n";
+  nlohmann::json sp = {{"coupled", short_period_of(coupled, "coupled", o)},
+                       {"fast", short_period_of(fast, "fast", o)}};
+  if (!sp["coupled"].is_null() && !sp["fast"].is_null()) {
+    const auto ratio = [&](const char* key) {
+      return sp["coupled"][key].get<double>() / sp["fast"][key].get<double>() - 1.0;
+    };
+    sp["frequency_difference"] = ratio("natural_frequency_rad_s");
+    sp["damping_ratio_difference"] = ratio("damping_ratio");
+    std::cout << fmt::format(
+        "  coupled against fast: frequency {:+.2f} %, damping ratio {:+.2f} %\n",
+        100 * sp["frequency_difference"].get<double>(),
+        100 * sp["damping_ratio_difference"].get<double>());
+  }
+  summary["short_period"] = sp;
   {
     std::ofstream out(dir / "compare.json");
     out << summary.dump(2) << '\n';
@@ -76,6 +126,10 @@ void register_compare_command(CLI::App& app) {
   cmd->add_option("--spec", opt->spec, "the run's coupled-run file (docs/coupled.md)")->required();
   cmd->add_option("-o,--out", opt->out_dir, "output folder (default: the coupled run's)");
   cmd->add_flag("--no-plot", opt->no_plot, "write the CSV and JSON only");
+  cmd->add_option("--identify-from-s", opt->identify_from_s,
+                  "start of the short-period identification's window (default 0)");
+  cmd->add_option("--identify-to-s", opt->identify_to_s,
+                  "end of the short-period identification's window (default: the end)");
   cmd->callback([opt] { run_compare(*opt); });
 }
 

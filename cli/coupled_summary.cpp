@@ -14,11 +14,12 @@ void write_coupled_shard(const std::filesystem::path& path, const solver::Solver
   u.kind = db::CaseKind::coupled;
   u.motion = {{"maneuver", spec.maneuver},
               {"flcs", spec.flcs},
-              {"aero", spec.aero},
+              {"aero", spec.aero_model_file.empty() ? spec.aero : "aero_model"},
               {"duration_s", spec.duration_s},
               {"time_step_s", spec.time_step_s},
               {"corrector_passes", spec.corrector_passes},
               {"control_increments", spec.control_increments}};
+  if (!spec.aero_model_file.empty()) u.motion["aero_model"] = spec.aero_model_file.string();
   if (!spec.maneuver_parameters.empty()) u.motion["parameters"] = spec.maneuver_parameters;
   // The aircraft flies from its trim at the run's Mach, not from the case file's flow.
   u.mach = spec.mach;

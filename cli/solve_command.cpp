@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/coupled_aero_model.hpp"
 #include "cli/coupled_summary.hpp"
 #include "cli/maneuver_summary.hpp"
 #include "cli/oscillation_summary.hpp"
@@ -70,7 +71,8 @@ void run_oscillation(const SolveOptions& o, const solver::SolverCase& c, int ran
 // `--coupled FILE`: the case's aircraft flies in the CFD (sweeps/coupled_run.hpp), its shard.
 void run_coupled_case(const SolveOptions& o, const solver::SolverCase& c, int rank) {
   const std::string started_at = db::utc_timestamp_now();
-  const auto spec = sweeps::read_coupled_run_file(o.coupled);
+  auto spec = sweeps::read_coupled_run_file(o.coupled);
+  load_coupled_aero_model(spec);
   const auto r = sweeps::run_coupled(spec, c, MPI_COMM_WORLD, o.quiet ? nullptr : &std::cout);
   if (rank != 0) return;
   if (!o.shard.empty()) write_coupled_shard(o.shard, c, spec, r, started_at);

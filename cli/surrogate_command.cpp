@@ -277,6 +277,16 @@ void run_fit(const FitCommand& o) {
                              p.points, p.parameters, p.rms, relative_error_text(p),
                              p.note.empty() ? "" : "; " + p.note);
   }
+  for (int c = 0; c < kCoefficientCount; ++c) {
+    const bool has_term = std::any_of(spec.terms.begin(), spec.terms.end(),
+                                      [c](const TermSpec& t) { return t.coefficient == c; });
+    if (has_term) continue;
+    const std::string why =
+        "0 by symmetry: odd in beta, and every point is at beta 0 without aileron or rudder";
+    std::cout << fmt::format("  {:<10} {}\n", coefficient_name(c), why);
+    fit["parts"][std::string(coefficient_name(c))] = {
+        {"points", 0}, {"parameters", 0}, {"note", why}};
+  }
   if (o.folds > 1) {
     const ErrorStats cv = cross_validate(spec, d.data, opt, o.folds);
     fit["cross_validation"] = {{"folds", o.folds}, {"errors", errors_json(cv)}};

@@ -4,7 +4,9 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -65,11 +67,15 @@ DatabaseData dataset_from_database(db::Database& database, db::QueryFilter filte
   for (const db::ResultRow& r : db::query_results(database, dynamics)) {
     stmt.reset();
     stmt.bind(1, r.run_id);
+    // Wind-axis lift and drag derivatives of the run by rate (a pitch oscillation gives CL_q),
+    // turned into the body axes the model holds below.
+    std::map<AeroVariable, std::pair<std::optional<double>, std::optional<double>>> lift_drag;
     while (stmt.step()) {
       const std::string name = stmt.column_text(0);
       const std::string head = name.substr(0, name.find('+'));
       const auto us = head.find('_');
-      const int c = us == std::string::npos ? -1 : coefficient_index(head.substr(0, us));
+      const std::string coefficient = us == std::string::npos ? "" : head.substr(0, us);
+      const int c = coefficient_index(coefficient);
       const std::string rate = us == std::string::npos ? "" : head.substr(us + 1);
       AeroVariable v = AeroVariable::q_hat;
       if (rate == "p" || rate == "p_hat") {
@@ -78,6 +84,14 @@ DatabaseData dataset_from_database(db::Database& database, db::QueryFilter filte
         v = AeroVariable::r_hat;
       } else if (rate != "q" && rate != "q_hat") {
         ++out.skipped_derivatives;
+        continue;
+      }
+      if (coefficient == "CL") {
+        lift_drag[v].first = stmt.column_double(1);
+        continue;
+      }
+      if (coefficient == "CD") {
+        lift_drag[v].second = stmt.column_double(1);
         continue;
       }
       if (c < 0) {
@@ -90,6 +104,29 @@ DatabaseData dataset_from_database(db::Database& database, db::QueryFilter filte
       d.rate = v;
       d.value = stmt.column_double(1);
       out.data.derivatives.push_back(d);
+    }
+    // The body axes at the run's mean alpha (beta 0 in a pitch oscillation): CZ = -CL cos(alpha)
+    // - CD sin(alpha), CX = CL sin(alpha) - CD cos(alpha). Without a drag derivative (the
+    // oscillation's analysis gives lift and pitching moment) CZ takes CL's part alone, the drag
+    // derivative's share being sin(alpha) times a derivative that is itself small; CX, which is
+    // mostly drag, is not estimated.
+    for (const auto& [v, ld] : lift_drag) {
+      if (!ld.first) {
+        ++out.skipped_derivatives;
+        continue;
+      }
+      const double a = r.alpha_deg * units::deg;
+      DerivativePoint d;
+      d.input = input_of(r, file);
+      d.rate = v;
+      d.coefficient = coefficient_index("CZ");
+      d.value = -*ld.first * std::cos(a) - ld.second.value_or(0.0) * std::sin(a);
+      out.data.derivatives.push_back(d);
+      if (ld.second) {
+        d.coefficient = coefficient_index("CX");
+        d.value = *ld.first * std::sin(a) - *ld.second * std::cos(a);
+        out.data.derivatives.push_back(d);
+      }
     }
   }
   if (out.data.points.empty()) {

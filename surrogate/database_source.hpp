@@ -17,9 +17,11 @@ namespace vft::surrogate {
 
 struct DatabaseData {
   Dataset data;
-  ReferenceGeometry reference;          // of the first static point
-  std::size_t skipped_derivatives = 0;  // names that are not <C>_<p|q|r>...
-  std::string description;              // the selection, for the model file
+  ReferenceGeometry reference;  // of the first static point
+  // Names that are not <C>_<p|q|r>... (C one of the six body-axis coefficients, or CL and CD,
+  // which become CZ and, with both, CX at the run's alpha).
+  std::size_t skipped_derivatives = 0;
+  std::string description;  // the selection, for the model file
 };
 
 // vft::InputError (file = the database) when nothing is selected or a deflection's surface is

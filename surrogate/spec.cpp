@@ -72,7 +72,21 @@ ModelSpec automatic_spec(const Dataset& data,
     return default_knots(xs, v == AeroVariable::beta && symmetric_configuration);
   };
   for (AeroVariable v : main) s.axes.push_back({v, knots_of(v, values[v])});
-  for (int c = 0; c < kCoefficientCount; ++c) s.terms.push_back({c, main, std::nullopt});
+  // A symmetric aircraft's CY, Cl and Cn are odd in beta (and in aileron and rudder): with every
+  // point at beta 0 and no antisymmetric deflection, they are 0 by symmetry, and what the data
+  // hold there is the discretization's asymmetry (the coarse fighter mesh: Cn 0.001). Fitting
+  // it would give a model with a yawing moment and no sideslip or rudder to balance it, which no
+  // wings-level trim satisfies; the coefficients get no static term (0).
+  const bool lateral_zero_by_symmetry =
+      symmetric_configuration &&
+      std::all_of(data.points.begin(), data.points.end(), [](const StaticPoint& p) {
+        return p.input.beta_rad == 0.0 && p.input.controls.aileron_rad == 0.0 &&
+               p.input.controls.rudder_rad == 0.0;
+      });
+  for (int c = 0; c < kCoefficientCount; ++c) {
+    if (lateral_zero_by_symmetry && is_lateral(c)) continue;
+    s.terms.push_back({c, main, std::nullopt});
+  }
   // Rate terms.
   std::set<std::pair<int, AeroVariable>> rates;
   std::vector<double> alpha_values, mach_values;

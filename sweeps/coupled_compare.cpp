@@ -91,7 +91,7 @@ flightsim::TimeHistory read_history_csv(const std::filesystem::path& path) {
 }
 
 flightsim::TimeHistory fast_simulation(const CoupledRunSpec& spec) {
-  const auto aircraft = flightsim::make_f16_aircraft(spec.aero, spec.engine, spec.xcg);
+  const auto aircraft = fast_aircraft(spec);
   auto flcs = flightsim::make_flcs(spec.flcs);
   const AtmosphereState air = standard_atmosphere(spec.altitude_m);
   trim::TrimTarget target;

@@ -145,6 +145,20 @@ CoupledRunResult run_with_library(const CoupledRunSpec& spec, const solver::Solv
 
 }  // namespace
 
+flightsim::AircraftModel fast_aircraft(const CoupledRunSpec& spec) {
+  flightsim::AircraftModel f16 = flightsim::make_f16_aircraft(
+      spec.aero_model_file.empty() ? spec.aero : "stevens_lewis", spec.engine, spec.xcg);
+  if (spec.aero_model_file.empty()) return f16;
+  if (!spec.aero_model) {
+    throw std::invalid_argument("the aero model file " + spec.aero_model_file.string() +
+                                " was not loaded (the caller loads it: sweeps reads no model "
+                                "files)");
+  }
+  flightsim::AircraftParts parts = f16.parts();
+  parts.aero = spec.aero_model;
+  return {parts, f16.rigid_body(), f16.cg_m()};
+}
+
 CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCase& case_in,
                              MPI_Comm comm, std::ostream* progress) {
   using namespace vft::solver;
@@ -159,8 +173,7 @@ CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCas
   std::unique_ptr<flightsim::AircraftModel> fast;
   std::unique_ptr<flightsim::FlightControlSystem> flcs;
   try {
-    fast = std::make_unique<flightsim::AircraftModel>(
-        flightsim::make_f16_aircraft(spec.aero, spec.engine, spec.xcg));
+    fast = std::make_unique<flightsim::AircraftModel>(fast_aircraft(spec));
     flcs = flightsim::make_flcs(spec.flcs);
   } catch (const std::invalid_argument& e) {
     throw coupled_error(case_in, "flight", e.what());

@@ -13,12 +13,15 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/aero_model.hpp"
 #include "flightsim/pilot/pilot_model.hpp"
 #include "flightsim/simulation/time_history.hpp"
+#include "flightsim/vehicle/aircraft_model.hpp"
 #include "solver/case/case_file.hpp"
 #include "solver/steady/control_surfaces.hpp"
 
@@ -32,6 +35,12 @@ struct CoupledRunSpec {
   flightsim::ManeuverParameters maneuver_parameters;
   std::string flcs = "f16";            // f16 | lqr | none
   std::string aero = "stevens_lewis";  // the fast model: trim and control increments
+  // Instead of `aero`: a model file ([flight] aero_model, e.g. a surrogate of the meshed aircraft
+  // fitted from its own sweeps by `vft surrogate fit`) and the model it holds. sweeps never reads
+  // model files (surrogate/ is not among its parts, docs/architecture.md): the caller loads it
+  // into `aero_model` (cli/coupled_aero_model.hpp); fast_aircraft() refuses a file not loaded.
+  std::filesystem::path aero_model_file;
+  std::shared_ptr<const AeroModel> aero_model;
   std::string engine = "stevens_lewis";
   double xcg = 0.35;
   // The coupling.
@@ -98,6 +107,11 @@ struct CoupledRunResult {
   int ranks = 1;
   std::vector<std::filesystem::path> outputs;
 };
+
+// The fast model the spec names: the F-16's mass properties at `xcg`, actuators and engine, with
+// the aero model `aero` or, when `aero_model_file` is set, the loaded `aero_model`.
+// std::invalid_argument for an unknown model or a model file that was not loaded.
+flightsim::AircraftModel fast_aircraft(const CoupledRunSpec& spec);
 
 // Collective over comm. InputError for a bad spec (unknown maneuver, FLCS, model) naming the
 // key; std::runtime_error when the trim fails.

@@ -22,6 +22,22 @@ CoupledRunSpec read_coupled_run_file(const std::filesystem::path& path) {
     }
     s.flcs = flight->choice_or("flcs", {"f16", "lqr", "none"}, s.flcs);
     s.aero = flight->string_or("aero", s.aero);
+    if (flight->contains("aero_model")) {
+      if (flight->contains("aero")) {
+        throw flight->error("aero_model",
+                            "give either aero (a built-in model) or aero_model (a model file), "
+                            "not both");
+      }
+      std::filesystem::path m(flight->string("aero_model"));
+      if (m.is_relative()) m = std::filesystem::absolute(path).parent_path() / m;
+      if (!std::filesystem::is_regular_file(m)) {
+        throw flight->error("aero_model",
+                            "expected an aero model file (JSON, `vft surrogate fit`), found no "
+                            "file " +
+                                m.lexically_normal().string());
+      }
+      s.aero_model_file = m.lexically_normal();
+    }
     s.engine = flight->string_or("engine", s.engine);
     s.xcg = flight->number_or("xcg", s.xcg, NumberBounds::closed(0.1, 0.6));
     if (flight->contains("aircraft")) {

@@ -209,7 +209,14 @@ const std::vector<std::pair<std::string, std::string>>& covered_elsewhere() {
 // Files no test runs yet, with why: listed, so that the gap is visible here and in the test's
 // output, instead of hidden (issue 12's coupled examples arrived without a test of their own).
 const std::vector<std::pair<std::string, std::string>>& not_yet_run() {
-  static const std::vector<std::pair<std::string, std::string>> files = {};
+  static const std::vector<std::pair<std::string, std::string>> files = {
+      {"campaigns/fighter_consistency.toml",
+       "issue 12's consistency loop: two more meshes and 9 min of CFD on 2 cores; "
+       "scripts/consistency-loop runs it, docs/validation.md has the run"},
+      {"coupled/consistency_doublet.toml",
+       "the consistency loop's coupled doublet on the surrogate of that campaign's database: "
+       "9.5 min of CFD; scripts/consistency-loop runs it (its keys: CoupledControls.*, "
+       "tests/sweeps)"}};
   return files;
 }
 

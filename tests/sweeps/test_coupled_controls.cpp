@@ -13,6 +13,7 @@
 #include "flightsim/f16_models.hpp"
 #include "flightsim/flcs/flcs_factory.hpp"
 #include "flightsim/simulation/trimmed_start.hpp"
+#include "sweeps/coupled_compare.hpp"
 #include "sweeps/coupled_controls.hpp"
 #include "sweeps/coupled_flight.hpp"
 #include "sweeps/coupled_run_file.hpp"
@@ -160,6 +161,51 @@ TEST(CoupledControls, RunFileKeysAndErrors) {
                {"noac.toml", "control_surfaces", "[flight] aircraft"});
   expect_error("missing.toml", "[flight]\nmach = 0.6\naircraft = \"nowhere.toml\"\n",
                {"missing.toml:3", "aircraft", "nowhere.toml"});
+}
+
+// `[flight] aero_model`: a model file as the fast model (a surrogate of the meshed aircraft). The
+// reader resolves and checks the path, refuses it beside `aero`; sweeps reads no model file, so
+// fast_aircraft() refuses one not loaded, and flies the loaded model: here the Stevens-Lewis
+// tables handed in as that model give the same fast simulation as `aero = "stevens_lewis"`, bit
+// for bit (the same equations on the same numbers).
+TEST(CoupledControls, AeroModelFileIsTheFastModelOnceLoaded) {
+  write_file("model.json", "{}");  // must exist; its contents are the caller's to read
+  const std::string doublet =
+      "maneuver = \"pitch_doublet\"\nflcs = \"none\"\n[flight.maneuver_parameters]\n"
+      "start_s = 0.1\npulse_s = 0.2\namplitude = 0.05\n[coupling]\nduration_s = 0.6\n";
+  auto s = read_coupled_run_file(
+      write_file("m.toml", "[flight]\nmach = 0.5\naero_model = \"model.json\"\n" + doublet));
+  EXPECT_EQ(s.aero_model_file, write_file("model.json", "{}").lexically_normal());
+  try {
+    (void)fast_aircraft(s);
+    ADD_FAILURE() << "an unloaded model file was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("was not loaded"), std::string::npos) << e.what();
+  }
+  s.aero_model = flightsim::make_f16_aero("stevens_lewis");
+  const auto plain =
+      read_coupled_run_file(write_file("p.toml", "[flight]\nmach = 0.5\n" + doublet));
+  const auto a = fast_simulation(s), b = fast_simulation(plain);
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_GT(a.rows(), 100u);
+  for (const char* q : {"alpha_rad", "q_rad_s", "nz_g", "elevator_rad"}) {
+    EXPECT_EQ(a.column(q), b.column(q)) << q;
+  }
+  const auto expect_error = [](const std::string& file, const std::string& text,
+                               const std::vector<std::string>& parts) {
+    try {
+      (void)read_coupled_run_file(write_file(file, text));
+      ADD_FAILURE() << file << " was accepted";
+    } catch (const InputError& e) {
+      for (const auto& p : parts)
+        EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    }
+  };
+  expect_error("both.toml",
+               "[flight]\nmach = 0.6\naero = \"morelli\"\naero_model = \"model.json\"\n",
+               {"both.toml:4", "aero_model", "not both"});
+  expect_error("nomodel.toml", "[flight]\nmach = 0.6\naero_model = \"absent.json\"\n",
+               {"nomodel.toml:3", "aero_model", "absent.json"});
 }
 
 // No double counting: for a control in the flow CoupledAero adds no increment (exactly: the fast

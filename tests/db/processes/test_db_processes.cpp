@@ -103,7 +103,11 @@ TEST(DbProcesses, SigkillAtRandomMomentsNeverBreaksTheDatabase) {
   std::mt19937 rng(20261213);
   std::uniform_int_distribution<long> when(0, full.count());
   int killed_midway = 0;
-  for (int trial = 0; trial < 20; ++trial) {
+  // 20 trials, and more (up to 60) until 5 of them have hit a running ingest: the kill times are
+  // drawn over one measured ingest, and a loaded machine can stretch or shrink the next ones
+  // (one CI-like run saw 3 of 20 land midway: the test then failed with every check passing).
+  int trial = 0;
+  for (; trial < 60 && (trial < 20 || killed_midway < 5); ++trial) {
     const auto db = dir / fmt::format("t{}.db", trial);
     const pid_t pid = spawn_vft(
         {"db", "ingest", "--db", db.string(), "--batch-size", "100", (dir / "shards").string()},
@@ -125,9 +129,9 @@ TEST(DbProcesses, SigkillAtRandomMomentsNeverBreaksTheDatabase) {
     EXPECT_EQ(run_vft({"db", "check", "--db", db.string(), "--no-orphans"}).status, 0);
   }
   // The kill times are random over the ingest's expected duration, which varies with the load
-  // of the machine: require a quarter of the trials to have hit a running ingest (seen: 9 to 15
-  // of 20), so the test cannot pass by killing only finished processes.
-  EXPECT_GE(killed_midway, 5) << "kills should land while the ingest runs";
+  // of the machine: require 5 trials to have hit a running ingest (seen: 9 to 15 of the first
+  // 20, and once 3), so the test cannot pass by killing only finished processes.
+  EXPECT_GE(killed_midway, 5) << "kills should land while the ingest runs (" << trial << " trials)";
 }
 
 TEST(DbProcesses, CliQueriesExportsAndReportsErrors) {
