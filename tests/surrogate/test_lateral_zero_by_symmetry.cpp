@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 
 #include "core/units.hpp"
+#include "flightsim/daveml/check_case.hpp"
+#include "flightsim/daveml/daveml_model.hpp"
+#include "surrogate/daveml_export.hpp"
 #include "surrogate/fit.hpp"
+#include "tests/db/db_test_support.hpp"
 
 namespace vft::surrogate {
 namespace {
@@ -66,6 +70,34 @@ TEST(LateralZeroBySymmetry, AsymmetricOrOffZeroSideslipKeepsTheLateralTerms) {
   mixed.points.insert(mixed.points.end(), side.points.begin(), side.points.end());
   const ModelSpec with_beta = automatic_spec(mixed, {}, true);
   for (int c : {1, 3, 5}) EXPECT_EQ(term_count(with_beta, c), 1) << coefficient_name(c);
+}
+
+TEST(LateralZeroBySymmetry, TheExportsCarryTheZeroCoefficients) {
+  // A coefficient without a term still has its output in the DAVE-ML file (0), and the file's
+  // checkData (taken from the model) pass in flightsim's reader.
+  const Dataset d = sweep(0.0);
+  ReferenceGeometry ref;
+  ref.area_m2 = 27.87;
+  ref.span_m = 9.144;
+  ref.chord_m = 3.45;
+  const SurrogateAeroModel m(fit_model(automatic_spec(d, {}, true), d, FitOptions{}), ref,
+                             "lateral zero");
+  db::test::ScratchFolder dir("lateral-zero");
+  write_daveml(dir / "m.dml", m, {2, 8, 1e-9});
+  const auto dml = flightsim::daveml::DavemlModel::load(dir / "m.dml");
+  ASSERT_EQ(dml.check_cases().size(), 8u);
+  int lateral = 0;
+  for (const auto& c : dml.check_cases()) {
+    for (const auto& cmp : flightsim::daveml::compare_outputs(dml, c)) {
+      EXPECT_TRUE(cmp.passed()) << c.name << " " << cmp.signal << " expected " << cmp.expected
+                                << " got " << cmp.actual;
+      if (cmp.signal == "Cn" || cmp.signal == "CY" || cmp.signal == "Cl") {
+        EXPECT_EQ(cmp.actual, 0.0) << cmp.signal;
+        ++lateral;
+      }
+    }
+  }
+  EXPECT_EQ(lateral, 3 * 8) << "CY, Cl and Cn in every check case";
 }
 
 }  // namespace
