@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "campaigns/shell_quote.hpp"
 #include "cli/commands.hpp"
@@ -33,31 +34,37 @@ struct CompareOptions {
 };
 
 // The short period of one history by the equation-error method (trim/short_period_
-// identification.hpp), as JSON, printed; a history that does not determine it (no elevator
-// motion: a roll, a rudder doublet) prints why and gives null.
-nlohmann::json short_period_of(const flightsim::TimeHistory& h, const char* which,
-                               const CompareOptions& o) {
+// identification.hpp), printed; a history that does not determine it (no elevator motion: a
+// roll, a rudder doublet) prints why and gives nothing.
+std::optional<trim::ShortPeriodIdentification> short_period_of(const flightsim::TimeHistory& h,
+                                                               const char* which,
+                                                               const CompareOptions& o) {
   try {
     const auto r =
         trim::identify_short_period(h.column("time_s"), h.column("alpha_rad"), h.column("q_rad_s"),
                                     h.column("elevator_rad"), o.identify_from_s, o.identify_to_s);
     std::cout << fmt::format("  {:8s} {}\n", which, r.describe());
-    return {{"natural_frequency_rad_s", r.natural_frequency_rad_s},
-            {"damping_ratio", r.damping_ratio},
-            {"oscillatory", r.oscillatory},
-            {"z_alpha", r.z_alpha},
-            {"z_q", r.z_q},
-            {"z_delta", r.z_delta},
-            {"m_alpha", r.m_alpha},
-            {"m_q", r.m_q},
-            {"m_delta", r.m_delta},
-            {"alpha_relative_rms", r.alpha_relative_rms},
-            {"q_relative_rms", r.q_relative_rms},
-            {"samples", r.samples}};
+    return r;
   } catch (const std::invalid_argument& e) {
     std::cout << fmt::format("  {:8s} not identified: {}\n", which, e.what());
-    return nullptr;
+    return std::nullopt;
   }
+}
+
+nlohmann::json short_period_json(const std::optional<trim::ShortPeriodIdentification>& r) {
+  if (!r) return nullptr;
+  return {{"natural_frequency_rad_s", r->natural_frequency_rad_s},
+          {"damping_ratio", r->damping_ratio},
+          {"oscillatory", r->oscillatory},
+          {"z_alpha", r->z_alpha},
+          {"z_q", r->z_q},
+          {"z_delta", r->z_delta},
+          {"m_alpha", r->m_alpha},
+          {"m_q", r->m_q},
+          {"m_delta", r->m_delta},
+          {"alpha_relative_rms", r->alpha_relative_rms},
+          {"q_relative_rms", r->q_relative_rms},
+          {"samples", r->samples}};
 }
 
 void run_compare(const CompareOptions& o) {
@@ -81,18 +88,18 @@ void run_compare(const CompareOptions& o) {
     std::cout << fmt::format("  {:10s} max |difference| {:.4g}  RMS {:.4g}\n", q, s.max_abs, s.rms);
   }
   std::cout << "short period (equation error, alpha, q and elevator):\n";
-  nlohmann::json sp = {{"coupled", short_period_of(coupled, "coupled", o)},
-                       {"fast", short_period_of(fast, "fast", o)}};
-  if (!sp["coupled"].is_null() && !sp["fast"].is_null()) {
-    const auto ratio = [&](const char* key) {
-      return sp["coupled"][key].get<double>() / sp["fast"][key].get<double>() - 1.0;
-    };
-    sp["frequency_difference"] = ratio("natural_frequency_rad_s");
-    sp["damping_ratio_difference"] = ratio("damping_ratio");
+  const auto sp_coupled = short_period_of(coupled, "coupled", o);
+  const auto sp_fast = short_period_of(fast, "fast", o);
+  nlohmann::json sp = {{"coupled", short_period_json(sp_coupled)},
+                       {"fast", short_period_json(sp_fast)}};
+  if (sp_coupled && sp_fast) {
+    const double df = sp_coupled->natural_frequency_rad_s / sp_fast->natural_frequency_rad_s - 1.0;
+    const double dz = sp_coupled->damping_ratio / sp_fast->damping_ratio - 1.0;
+    sp["frequency_difference"] = df;
+    sp["damping_ratio_difference"] = dz;
     std::cout << fmt::format(
-        "  coupled against fast: frequency {:+.2f} %, damping ratio {:+.2f} %\n",
-        100 * sp["frequency_difference"].get<double>(),
-        100 * sp["damping_ratio_difference"].get<double>());
+        "  coupled against fast: frequency {:+.2f} %, damping ratio {:+.2f} %\n", 100 * df,
+        100 * dz);
   }
   summary["short_period"] = sp;
   {

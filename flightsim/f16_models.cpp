@@ -78,8 +78,13 @@ RigidBodyParameters stevens_lewis_checkcase_rigid_body(AttitudeRepresentation at
 }
 
 AircraftModel make_f16_aircraft(const std::string& aero, const std::string& engine, double xcg) {
+  return make_f16_aircraft(make_f16_aero(aero), engine, xcg);
+}
+
+AircraftModel make_f16_aircraft(std::shared_ptr<const AeroModel> aero, const std::string& engine,
+                                double xcg) {
   AircraftParts parts;
-  parts.aero = make_f16_aero(aero);
+  parts.aero = std::move(aero);
   parts.engine = make_f16_engine(engine);
   parts.actuators = ActuatorSet::f16();
   return AircraftModel(parts, f16_mass_properties(xcg));

@@ -42,5 +42,9 @@ RigidBodyParameters stevens_lewis_checkcase_rigid_body(
 // actuators, US Standard Atmosphere, Stevens & Lewis mass properties at `xcg`.
 AircraftModel make_f16_aircraft(const std::string& aero = "stevens_lewis",
                                 const std::string& engine = "stevens_lewis", double xcg = 0.35);
+// The same with any aero model (e.g. a surrogate of another airframe flown with the F-16's mass,
+// actuators and engine: the coupled run's fast model, sweeps/coupled_run.hpp).
+AircraftModel make_f16_aircraft(std::shared_ptr<const AeroModel> aero, const std::string& engine,
+                                double xcg);
 
 }  // namespace vft::flightsim

@@ -146,17 +146,15 @@ CoupledRunResult run_with_library(const CoupledRunSpec& spec, const solver::Solv
 }  // namespace
 
 flightsim::AircraftModel fast_aircraft(const CoupledRunSpec& spec) {
-  flightsim::AircraftModel f16 = flightsim::make_f16_aircraft(
-      spec.aero_model_file.empty() ? spec.aero : "stevens_lewis", spec.engine, spec.xcg);
-  if (spec.aero_model_file.empty()) return f16;
+  if (spec.aero_model_file.empty()) {
+    return flightsim::make_f16_aircraft(spec.aero, spec.engine, spec.xcg);
+  }
   if (!spec.aero_model) {
     throw std::invalid_argument("the aero model file " + spec.aero_model_file.string() +
                                 " was not loaded (the caller loads it: sweeps reads no model "
                                 "files)");
   }
-  flightsim::AircraftParts parts = f16.parts();
-  parts.aero = spec.aero_model;
-  return {parts, f16.rigid_body(), f16.cg_m()};
+  return flightsim::make_f16_aircraft(spec.aero_model, spec.engine, spec.xcg);
 }
 
 CoupledRunResult run_coupled(const CoupledRunSpec& spec, const solver::SolverCase& case_in,

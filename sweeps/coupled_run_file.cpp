@@ -3,6 +3,23 @@
 #include "core/toml_reader.hpp"
 
 namespace vft::sweeps {
+namespace {
+
+// The file `table.key` names, relative to the coupled-run file's folder unless absolute; the
+// error names the key and says what was expected when there is no such file.
+std::filesystem::path existing_file_beside(const TomlTable& table, const std::string& key,
+                                           const std::filesystem::path& run_file,
+                                           const std::string& expected) {
+  std::filesystem::path f(table.string(key));
+  if (f.is_relative()) f = std::filesystem::absolute(run_file).parent_path() / f;
+  if (!std::filesystem::is_regular_file(f)) {
+    throw table.error(key,
+                      "expected " + expected + ", found no file " + f.lexically_normal().string());
+  }
+  return f.lexically_normal();
+}
+
+}  // namespace
 
 CoupledRunSpec read_coupled_run_file(const std::filesystem::path& path) {
   const TomlDocument doc = TomlDocument::parse_file(path);
@@ -28,28 +45,14 @@ CoupledRunSpec read_coupled_run_file(const std::filesystem::path& path) {
                             "give either aero (a built-in model) or aero_model (a model file), "
                             "not both");
       }
-      std::filesystem::path m(flight->string("aero_model"));
-      if (m.is_relative()) m = std::filesystem::absolute(path).parent_path() / m;
-      if (!std::filesystem::is_regular_file(m)) {
-        throw flight->error("aero_model",
-                            "expected an aero model file (JSON, `vft surrogate fit`), found no "
-                            "file " +
-                                m.lexically_normal().string());
-      }
-      s.aero_model_file = m.lexically_normal();
+      s.aero_model_file = existing_file_beside(*flight, "aero_model", path,
+                                               "an aero model file (JSON, `vft surrogate fit`)");
     }
     s.engine = flight->string_or("engine", s.engine);
     s.xcg = flight->number_or("xcg", s.xcg, NumberBounds::closed(0.1, 0.6));
     if (flight->contains("aircraft")) {
-      std::filesystem::path a(flight->string("aircraft"));
-      if (a.is_relative()) a = std::filesystem::absolute(path).parent_path() / a;
-      if (!std::filesystem::is_regular_file(a)) {
-        throw flight->error("aircraft",
-                            "expected the aircraft file (TOML with [geometry] control "
-                            "surfaces), found no file " +
-                                a.lexically_normal().string());
-      }
-      s.aircraft_file = a.lexically_normal();
+      s.aircraft_file = existing_file_beside(
+          *flight, "aircraft", path, "the aircraft file (TOML with [geometry] control surfaces)");
     }
   }
   if (const auto c = root.optional_table("coupling")) {

@@ -134,6 +134,18 @@ std::filesystem::path write_file(const std::string& name, const std::string& tex
   return dir / name;
 }
 
+// The run file `file` with `text` is refused with an InputError whose message has every part.
+void expect_run_file_error(const std::string& file, const std::string& text,
+                           const std::vector<std::string>& parts) {
+  try {
+    (void)read_coupled_run_file(write_file(file, text));
+    ADD_FAILURE() << file << " was accepted";
+  } catch (const InputError& e) {
+    for (const auto& p : parts)
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+  }
+}
+
 TEST(CoupledControls, RunFileKeysAndErrors) {
   write_file("plane.toml", "");  // must exist; read when the run starts
   const auto s = read_coupled_run_file(
@@ -144,23 +156,14 @@ TEST(CoupledControls, RunFileKeysAndErrors) {
   EXPECT_EQ(s.aircraft_file, write_file("plane.toml", "").lexically_normal());
   EXPECT_EQ(read_coupled_run_file(write_file("d.toml", "[flight]\nmach = 0.6\n")).control_mode,
             "auto");
-  const auto expect_error = [](const std::string& file, const std::string& text,
-                               const std::vector<std::string>& parts) {
-    try {
-      (void)read_coupled_run_file(write_file(file, text));
-      ADD_FAILURE() << file << " was accepted";
-    } catch (const InputError& e) {
-      for (const auto& p : parts)
-        EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-    }
-  };
-  expect_error("mode.toml", "[flight]\nmach = 0.6\n[coupling]\ncontrol_surfaces = \"flow\"\n",
-               {"mode.toml:4", "control_surfaces", "flow"});
-  expect_error("noac.toml",
-               "[flight]\nmach = 0.6\n[coupling]\ncontrol_surfaces = \"transpiration\"\n",
-               {"noac.toml", "control_surfaces", "[flight] aircraft"});
-  expect_error("missing.toml", "[flight]\nmach = 0.6\naircraft = \"nowhere.toml\"\n",
-               {"missing.toml:3", "aircraft", "nowhere.toml"});
+  expect_run_file_error("mode.toml",
+                        "[flight]\nmach = 0.6\n[coupling]\ncontrol_surfaces = \"flow\"\n",
+                        {"mode.toml:4", "control_surfaces", "flow"});
+  expect_run_file_error("noac.toml",
+                        "[flight]\nmach = 0.6\n[coupling]\ncontrol_surfaces = \"transpiration\"\n",
+                        {"noac.toml", "control_surfaces", "[flight] aircraft"});
+  expect_run_file_error("missing.toml", "[flight]\nmach = 0.6\naircraft = \"nowhere.toml\"\n",
+                        {"missing.toml:3", "aircraft", "nowhere.toml"});
 }
 
 // `[flight] aero_model`: a model file as the fast model (a surrogate of the meshed aircraft). The
@@ -191,21 +194,11 @@ TEST(CoupledControls, AeroModelFileIsTheFastModelOnceLoaded) {
   for (const char* q : {"alpha_rad", "q_rad_s", "nz_g", "elevator_rad"}) {
     EXPECT_EQ(a.column(q), b.column(q)) << q;
   }
-  const auto expect_error = [](const std::string& file, const std::string& text,
-                               const std::vector<std::string>& parts) {
-    try {
-      (void)read_coupled_run_file(write_file(file, text));
-      ADD_FAILURE() << file << " was accepted";
-    } catch (const InputError& e) {
-      for (const auto& p : parts)
-        EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-    }
-  };
-  expect_error("both.toml",
-               "[flight]\nmach = 0.6\naero = \"morelli\"\naero_model = \"model.json\"\n",
-               {"both.toml:4", "aero_model", "not both"});
-  expect_error("nomodel.toml", "[flight]\nmach = 0.6\naero_model = \"absent.json\"\n",
-               {"nomodel.toml:3", "aero_model", "absent.json"});
+  expect_run_file_error("both.toml",
+                        "[flight]\nmach = 0.6\naero = \"morelli\"\naero_model = \"model.json\"\n",
+                        {"both.toml:4", "aero_model", "not both"});
+  expect_run_file_error("nomodel.toml", "[flight]\nmach = 0.6\naero_model = \"absent.json\"\n",
+                        {"nomodel.toml:3", "aero_model", "absent.json"});
 }
 
 // No double counting: for a control in the flow CoupledAero adds no increment (exactly: the fast
